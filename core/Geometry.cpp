@@ -1,0 +1,103 @@
+#include "core/Geometry.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace plunge {
+
+namespace {
+// Calls f(point) for every lattice point origin + (i + 1/2) dx with i in [first, last] per axis.
+template <int Dim, class F>
+void forLattice(const Vec<Dim>& origin, const std::array<long, Dim>& first,
+                const std::array<long, Dim>& last, double dx, F&& f) {
+  std::array<long, Dim> i = first;
+  for (int d = 0; d < Dim; ++d)
+    if (last[d] < first[d]) return;
+  while (true) {
+    Vec<Dim> p;
+    for (int d = 0; d < Dim; ++d) p[d] = origin[d] + (static_cast<double>(i[d]) + 0.5) * dx;
+    f(p, i);
+    int d = 0;
+    while (d < Dim && i[d] == last[d]) { i[d] = first[d]; ++d; }
+    if (d == Dim) return;
+    ++i[d];
+  }
+}
+
+void checkSpacing(double dx) {
+  if (!(dx > 0.0)) throw std::invalid_argument("particle spacing dx must be positive");
+}
+
+template <int Dim>
+std::array<long, Dim> cellsAcross(const Vec<Dim>& lo, const Vec<Dim>& hi, double dx) {
+  std::array<long, Dim> n;
+  for (int d = 0; d < Dim; ++d) {
+    if (!(hi[d] > lo[d])) throw std::invalid_argument("box has hi <= lo on some axis");
+    n[d] = std::lround((hi[d] - lo[d]) / dx);
+    if (std::abs(n[d] * dx - (hi[d] - lo[d])) > 1e-6 * dx)
+      throw std::invalid_argument("box edge length is not a whole number of particle spacings");
+  }
+  return n;
+}
+}  // namespace
+
+template <int Dim>
+std::vector<Vec<Dim>> fillBox(const Vec<Dim>& lo, const Vec<Dim>& hi, double dx) {
+  checkSpacing(dx);
+  const auto n = cellsAcross<Dim>(lo, hi, dx);
+  std::array<long, Dim> first{}, last;
+  for (int d = 0; d < Dim; ++d) last[d] = n[d] - 1;
+  std::vector<Vec<Dim>> pts;
+  forLattice<Dim>(lo, first, last, dx, [&](const Vec<Dim>& p, const auto&) { pts.push_back(p); });
+  return pts;
+}
+
+template <int Dim>
+std::vector<Vec<Dim>> fillEllipsoid(const Vec<Dim>& centre, const Vec<Dim>& semiAxes, double dx) {
+  checkSpacing(dx);
+  std::array<long, Dim> first, last;
+  for (int d = 0; d < Dim; ++d) {
+    if (!(semiAxes[d] > 0.0)) throw std::invalid_argument("ellipsoid semi-axes must be positive");
+    last[d] = static_cast<long>(std::ceil(semiAxes[d] / dx));
+    first[d] = -last[d] - 1;
+  }
+  std::vector<Vec<Dim>> pts;
+  forLattice<Dim>(centre, first, last, dx, [&](const Vec<Dim>& p, const auto&) {
+    double s = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      const double t = (p[d] - centre[d]) / semiAxes[d];
+      s += t * t;
+    }
+    if (s < 1.0) pts.push_back(p);
+  });
+  return pts;
+}
+
+template <int Dim>
+std::vector<Vec<Dim>> wallLayers(const Vec<Dim>& lo, const Vec<Dim>& hi, double dx, int nLayers,
+                                 const BoxFaces<Dim>& walled) {
+  checkSpacing(dx);
+  if (nLayers < 1) throw std::invalid_argument("the number of wall layers must be at least 1");
+  const auto n = cellsAcross<Dim>(lo, hi, dx);
+  std::array<long, Dim> first, last;
+  for (int d = 0; d < Dim; ++d) {
+    first[d] = walled[d][0] ? -nLayers : 0;
+    last[d] = n[d] - 1 + (walled[d][1] ? nLayers : 0);
+  }
+  std::vector<Vec<Dim>> pts;
+  forLattice<Dim>(lo, first, last, dx, [&](const Vec<Dim>& p, const std::array<long, Dim>& i) {
+    bool inside = true;
+    for (int d = 0; d < Dim; ++d) inside = inside && i[d] >= 0 && i[d] < n[d];
+    if (!inside) pts.push_back(p);
+  });
+  return pts;
+}
+
+template std::vector<Vec<2>> fillBox<2>(const Vec<2>&, const Vec<2>&, double);
+template std::vector<Vec<3>> fillBox<3>(const Vec<3>&, const Vec<3>&, double);
+template std::vector<Vec<2>> fillEllipsoid<2>(const Vec<2>&, const Vec<2>&, double);
+template std::vector<Vec<3>> fillEllipsoid<3>(const Vec<3>&, const Vec<3>&, double);
+template std::vector<Vec<2>> wallLayers<2>(const Vec<2>&, const Vec<2>&, double, int, const BoxFaces<2>&);
+template std::vector<Vec<3>> wallLayers<3>(const Vec<3>&, const Vec<3>&, double, int, const BoxFaces<3>&);
+
+}  // namespace plunge

@@ -1,0 +1,193 @@
+#include "io/Scene.hpp"
+
+#include "core/Kernel.hpp"
+#include "io/ParameterTools.hpp"
+#include "physics/FreeSurface.hpp"
+#include "physics/Operators.hpp"
+#include "solvers/PressureSolver.hpp"
+
+#include <Teuchos_Array.hpp>
+#include <Teuchos_StandardParameterEntryValidators.hpp>
+
+#include <filesystem>
+
+#ifndef PLUNGE_PARAMETER_LISTS_DIR
+#define PLUNGE_PARAMETER_LISTS_DIR "parameter-lists"
+#endif
+
+namespace plunge {
+
+using Teuchos::Array;
+using Teuchos::ParameterList;
+using Teuchos::RCP;
+using Teuchos::rcp;
+
+namespace {
+RCP<Teuchos::StringValidator> oneOf(const std::vector<std::string>& names) {
+  return rcp(new Teuchos::StringValidator(Teuchos::Array<std::string>(names.begin(), names.end())));
+}
+RCP<Teuchos::EnhancedNumberValidator<double>> atLeast(double lo, double hi = 1e300) {
+  return rcp(new Teuchos::EnhancedNumberValidator<double>(lo, hi));
+}
+RCP<Teuchos::EnhancedNumberValidator<int>> intRange(int lo, int hi) {
+  return rcp(new Teuchos::EnhancedNumberValidator<int>(lo, hi));
+}
+Array<double> vec(std::initializer_list<double> v) { return Array<double>(v.begin(), v.end()); }
+}  // namespace
+
+std::string parameterListsDirectory() { return PLUNGE_PARAMETER_LISTS_DIR; }
+
+RCP<const ParameterList> blockValidParameters(int dim) {
+  auto make = [](int dim) {
+    // Vector defaults with one entry per dimension.
+    auto vec = [dim](double x, double y) {
+      Array<double> a{x, y};
+      if (dim == 3) a.push_back(y);
+      return a;
+    };
+    auto b = rcp(new ParameterList("Block"));
+    b->set("Kind", "Fluid", "Fluid: fill the shape with fluid; Wall: layers of wall particles around a box",
+           oneOf({"Fluid", "Wall"}));
+    b->set("Shape", "Box", "Box (Lower/Upper Corner) or Ellipsoid (Centre/Semi-Axes: ellipse in 2D)",
+           oneOf({"Box", "Ellipsoid"}));
+    b->set("Lower Corner", vec(0.0, 0.0), "Box: lower corner [m], one entry per dimension");
+    b->set("Upper Corner", vec(1.0, 1.0), "Box: upper corner [m], one entry per dimension");
+    b->set("Centre", vec(0.0, 0.0), "Ellipsoid: centre [m]");
+    b->set("Semi-Axes", vec(1.0, 1.0), "Ellipsoid: semi-axes [m] (all equal: circle/sphere)");
+    b->set("Initial Velocity", vec(0.0, 0.0), "Fluid: uniform initial velocity [m/s]");
+    b->set("Initial Strain Rate", vec(0.0, 0.0),
+           "Fluid: adds u_d += rate_d * (x_d - centre_d) (e.g. {-100, 100} for the elliptical drop) [1/s]");
+    b->set("Layers", 3, "Wall: number of wall-particle layers (the kernel support needs >= 2h/dx)",
+           intRange(1, 20));
+    b->set("Walled Faces", "left right bottom",
+           "Wall: faces of the box that carry walls, from: left right bottom top front back "
+           "(x-, x+, y-, y+ in 2D; y-/y+ are front/back and bottom/top are z-/z+ in 3D)");
+    return RCP<const ParameterList>(b);
+  };
+  static const RCP<const ParameterList> valid[2] = {make(2), make(3)};
+  return valid[dim == 3];
+}
+
+RCP<const ParameterList> sceneValidParameters() {
+  static RCP<const ParameterList> valid = [] {
+    auto s = rcp(new ParameterList("Scene"));
+    s->set("Name", "scene", "Short name of the case, used in output");
+
+    ParameterList& dom = s->sublist("Domain", false, "The box every particle must stay in");
+    dom.set("Dimension", 2, "2 or 3", intRange(2, 3));
+    dom.set("Lower Corner", vec({-1.0, -1.0}), "Lower corner of the domain [m]");
+    dom.set("Upper Corner", vec({1.0, 1.0}), "Upper corner of the domain [m]");
+    dom.set("Periodic", "", "Periodic axes, from: x y z (e.g. \"x y\"); empty for none");
+
+    ParameterList& fl = s->sublist("Fluid", false, "Fluid properties");
+    fl.set("Density", 1000.0, "Reference density rho0 [kg/m^3]", atLeast(1e-12));
+    fl.set("Viscosity", 1.0e-3, "Dynamic viscosity mu [Pa s]; 0 = inviscid", atLeast(0.0));
+    fl.set("Gravity", vec({0.0, -9.81}), "Body force per unit mass [m/s^2], one entry per dimension");
+
+    ParameterList& geo = s->sublist("Geometry", false, "Particles of the scene, all on one lattice");
+    geo.set("Particle Spacing", 0.02, "Lattice spacing dx [m]", atLeast(1e-9));
+    ParameterList& blocks = geo.sublist(
+        "Blocks", false,
+        "One sublist per block, any name; each as in the block reference (Kind, Shape, ...)");
+    blocks.disableRecursiveValidation();
+
+    ParameterList& k = s->sublist("Kernel", false, "SPH smoothing kernel");
+    k.set("Type", "Wendland C2", "Kernel function", oneOf(kernelNames()));
+    k.set("Smoothing Length Factor", 1.5,
+          "h = factor * dx (1.5 beat 1.3 for Wendland C2 and the cubic spline in ISPH-NOTES)",
+          atLeast(0.5, 4.0));
+
+    ParameterList& fs = s->sublist("Free Surface", false, "Free-surface condition of the pressure equation");
+    fs.set("Method", "Nair-Tomar",
+           "Nair-Tomar: missing neighbours at p = 0 on the PPE diagonal (no surface marking); "
+           "Density, Shepard, Div r, Neighbour Count: detect surface particles, p = 0 on them; None",
+           oneOf(freeSurfaceMethodNames()));
+    fs.set("Support Threshold", 0.95,
+           "Nair-Tomar: a fluid particle is corrected when its Shepard sum is below this", atLeast(0.0, 2.0));
+    fs.set("Full Support Value", "Integral",
+           "Nair-Tomar: the full-support diagonal from the continuous integral (default: more accurate "
+           "with the 0.95 threshold, see README) or the lattice sum",
+           oneOf(fullSupportValueNames()));
+    fs.set("Detection Threshold", 0.0,
+           "Detection criteria: a particle is on the surface below this; 0 = the criterion's default "
+           "(Density 0.99, Shepard 0.97, Div r Dim-0.5, Neighbour Count 0.8)",
+           atLeast(0.0));
+
+    ParameterList& pr = s->sublist("Pressure", false, "SPH operators of the projection step");
+    pr.set("Divergence Form", "Corrected",
+           "Velocity divergence on the PPE right-hand side: Non-Conservative (Eq. 11), Conservative "
+           "(Eq. 10), Corrected (renormalised, exact for linear fields; 3 % vs 70-110 % drop error)",
+           oneOf(divergenceFormNames()));
+    pr.set("Gradient Form", "Symmetric", "Pressure gradient in the bulk (Symmetric = Eq. 5)",
+           oneOf(gradientFormNames()));
+    pr.set("Surface Gradient Form", "Zero Ambient",
+           "Pressure gradient at particles the free-surface condition corrects", oneOf(gradientFormNames()));
+
+    s->set("Linear Solver", *linearSolverValidParameters(),
+           "Belos solver + Ifpack2/MueLu preconditioner of the PPE; include a preset from parameter-lists/");
+    return RCP<const ParameterList>(s);
+  }();
+  return valid;
+}
+
+namespace {
+
+void checkLength(const ParameterList& list, const std::string& name, int dim, const std::string& where,
+                 const std::string& source) {
+  const auto& a = list.get<Array<double>>(name);
+  if (static_cast<int>(a.size()) != dim)
+    throw InputError(source + ": parameter '" + where + name + "' has " + std::to_string(a.size()) +
+                     " entries; Domain/Dimension is " + std::to_string(dim) + ", so it needs " +
+                     std::to_string(dim));
+}
+
+void validateScene(ParameterList& p, const std::string& source) {
+  validateAndFillDefaults(p, *sceneValidParameters(), source);
+  const int dim = p.sublist("Domain").get<int>("Dimension");
+  checkLength(p.sublist("Domain"), "Lower Corner", dim, "Domain/", source);
+  checkLength(p.sublist("Domain"), "Upper Corner", dim, "Domain/", source);
+  checkLength(p.sublist("Fluid"), "Gravity", dim, "Fluid/", source);
+  ParameterList& blocks = p.sublist("Geometry").sublist("Blocks");
+  for (auto it = blocks.begin(); it != blocks.end(); ++it) {
+    const std::string name = blocks.name(it);
+    const std::string where = "Geometry/Blocks/" + name + "/";
+    if (!blocks.isSublist(name))
+      throw InputError(source + ": 'Geometry/Blocks/" + name + "' must be a sublist (one block)");
+    ParameterList& b = blocks.sublist(name);
+    validateAndFillDefaults(b, *blockValidParameters(dim), source + ": block '" + name + "'");
+    for (const char* v : {"Lower Corner", "Upper Corner", "Centre", "Semi-Axes", "Initial Velocity",
+                          "Initial Strain Rate"})
+      checkLength(b, v, dim, where, source);
+  }
+  checkLinearSolverNames(p.sublist("Linear Solver"), source);
+}
+}  // namespace
+
+SceneInput loadScene(const std::string& path, const std::vector<std::string>& overrides) {
+  SceneInput in;
+  in.path = path;
+  in.params = readParameterFile(path, {parameterListsDirectory()});
+  for (const auto& o : overrides) applyOverride(*in.params, *sceneValidParameters(), o);
+  validateScene(*in.params, path);
+  in.dimension = in.params->sublist("Domain").get<int>("Dimension");
+  return in;
+}
+
+RCP<ParameterList> loadSublistFile(const std::string& path, const std::vector<std::string>& overrides) {
+  RCP<ParameterList> list = readParameterFile(path, {parameterListsDirectory()});
+  const std::string name = list->name();
+  const ParameterList& scene = *sceneValidParameters();
+  if (!scene.isSublist(name)) {
+    std::string allowed;
+    for (auto it = scene.begin(); it != scene.end(); ++it)
+      if (scene.isSublist(scene.name(it))) allowed += (allowed.empty() ? "" : ", ") + scene.name(it);
+    throw InputError(path + ": root list '" + name + "' is neither a scene (it has no 'Domain' sublist) "
+                     "nor a reusable sublist. Allowed sublist names: " + allowed);
+  }
+  for (const auto& o : overrides) applyOverride(*list, scene.sublist(name), o);
+  validateAndFillDefaults(*list, scene.sublist(name), path);
+  if (name == "Linear Solver") checkLinearSolverNames(*list, path);
+  return list;
+}
+
+}  // namespace plunge

@@ -1,0 +1,76 @@
+// Free-surface condition of the pressure Poisson equation.
+//
+// Nair & Tomar (2014), semi-analytical: a fluid particle whose kernel support is cut by the
+// free surface (Shepard sum below "Support Threshold") keeps its assembled off-diagonal entries,
+// and its diagonal gets the contribution of the missing neighbours taken at ambient pressure 0:
+// the diagonal becomes the full-support value (2/rho_a) K, K = sum or integral of F over a full
+// support. p = 0 then holds where the missing neighbours would be, with no surface marking.
+// Walls and bodies count as present support; wall and body particles are never corrected.
+//
+// The classic detection criteria (for comparison) instead mark surface particles and impose
+// p = 0 on them as Dirichlet rows.
+#pragma once
+
+#include "physics/Neighbourhood.hpp"
+#include "physics/Operators.hpp"
+
+#include <string>
+#include <vector>
+
+namespace plunge {
+
+enum class FreeSurfaceMethod { NairTomar, Density, Shepard, DivR, NeighbourCount, None };
+enum class FullSupportValue { Integral, Lattice };
+
+FreeSurfaceMethod freeSurfaceMethodFromName(const std::string& name);
+FullSupportValue fullSupportValueFromName(const std::string& name);
+std::vector<std::string> freeSurfaceMethodNames();
+std::vector<std::string> fullSupportValueNames();
+
+// What the free-surface condition does to one PPE row.
+enum class SurfaceRow : unsigned char { Interior = 0, Corrected = 1, Dirichlet = 2 };
+
+struct FreeSurfaceSettings {
+  FreeSurfaceMethod method = FreeSurfaceMethod::NairTomar;
+  double supportThreshold = 0.95;               // Nair-Tomar: correct where Shepard sum < this
+  FullSupportValue fullSupport = FullSupportValue::Integral;
+  double detectionThreshold = 0.0;              // detection criteria; <= 0: the criterion's default
+  double etaOverH = kDefaultEtaOverH;           // regularisation of F (as in the PPE)
+};
+
+// Default threshold of a detection criterion: rho/rho0 < 0.99 (Shao & Lo 2003), Shepard < 0.97
+// (Khayyer et al. 2008), div r < Dim - 0.5 (1.5 in 2D, Lee et al. 2008), neighbours < 0.8 of a
+// full lattice support (Rafiee & Thiagarajan 2009 style).
+double defaultDetectionThreshold(FreeSurfaceMethod method, int dim);
+
+// K = integral (Integral) or lattice sum with volume dx^Dim (Lattice) of F(r) = r W'(r)/(r^2 + eta^2)
+// over a full kernel support. The PPE diagonal of a full-support particle is -(2/rho) K (> 0 in the
+// negated system plunge assembles). Computed once per kernel and spacing.
+template <int Dim>
+double fullSupportSum(const Kernel<Dim>& kernel, double dx, FullSupportValue how,
+                      double etaOverH = kDefaultEtaOverH);
+
+// Number of neighbours of a particle on a full lattice of spacing dx.
+template <int Dim>
+int fullSupportNeighbourCount(const Kernel<Dim>& kernel, double dx);
+
+template <int Dim>
+class FreeSurfaceCondition {
+ public:
+  FreeSurfaceCondition(const FreeSurfaceSettings& settings, const Kernel<Dim>& kernel, double dx);
+
+  const FreeSurfaceSettings& settings() const { return settings_; }
+  double fullSupportK() const { return K_; }
+
+  // Classifies every owned particle's PPE row. Only fluid particles are ever corrected/marked.
+  // `rho0` is the reference density of the density criterion.
+  void classify(const Neighbourhood<Dim>& nb, double rho0, std::vector<SurfaceRow>& rows) const;
+
+ private:
+  FreeSurfaceSettings settings_;
+  double K_;
+  double threshold_;
+  int fullCount_;
+};
+
+}  // namespace plunge

@@ -1,0 +1,82 @@
+#include "physics/PressureSystem.hpp"
+
+#include "physics/Operators.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace plunge {
+
+void buildPressureGraph(const NeighbourList& list, PressureSystem& sys) {
+  const std::size_t n = list.rows();
+  sys.rowPtr = IntView("pressure rowPtr", n + 1);
+  for (std::size_t a = 0; a < n; ++a) sys.rowPtr(a + 1) = sys.rowPtr(a) + list.count(a) + 1;
+  sys.cols = IntView(Kokkos::view_alloc("pressure cols", Kokkos::WithoutInitializing), sys.rowPtr(n));
+  sys.values = ScalarView("pressure values", sys.rowPtr(n));
+  if (sys.rhs.extent(0) != n) sys.rhs = ScalarView("pressure rhs", n);
+  const int* nbr = list.indices.data();
+  int* cols = sys.cols.data();
+  const int* rowPtr = sys.rowPtr.data();
+  const int* offsets = list.offsets.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t a = 0; a < n; ++a) {
+    // Neighbours are sorted: insert a at its place.
+    int k = rowPtr[a];
+    bool placed = false;
+    for (int j = offsets[a]; j < offsets[a + 1]; ++j) {
+      if (!placed && nbr[j] > static_cast<int>(a)) { cols[k++] = static_cast<int>(a); placed = true; }
+      cols[k++] = nbr[j];
+    }
+    if (!placed) cols[k++] = static_cast<int>(a);
+  }
+}
+
+template <int Dim>
+void assemblePressureMatrix(const Neighbourhood<Dim>& nb, const std::vector<SurfaceRow>& surface,
+                            double fullSupportK, PressureSystem& sys, double etaOverH) {
+  const auto& ps = nb.particles;
+  const std::size_t n = nb.rows();
+  if (sys.rows() != n || surface.size() != n)
+    throw std::logic_error("pressure system: graph or surface rows do not match the neighbour list");
+  const double eta2 = std::pow(etaOverH * nb.kernel.h(), 2);
+  const int* rowPtr = sys.rowPtr.data();
+  const int* cols = sys.cols.data();
+  double* val = sys.values.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t a = 0; a < n; ++a) {
+    const int begin = rowPtr[a], end = rowPtr[a + 1];
+    int diag = begin;
+    int k = begin;
+    double diagSum = 0.0;
+    const bool dirichlet = surface[a] == SurfaceRow::Dirichlet;
+    // Row entries are a's sorted neighbours with a inserted: walk both in step.
+    nb.forEachNeighbour(a, [&](int b, const Vec<Dim>& rab, double r, const Vec<Dim>& g) {
+      if (cols[k] == static_cast<int>(a)) diag = k++;
+      const double c = ps.volume(b) * 4.0 / (ps.rho(a) + ps.rho(b)) * laplacianWeight<Dim>(rab, r, g, eta2);
+      val[k++] = dirichlet ? 0.0 : c;
+      diagSum -= c;
+    });
+    if (k < end && cols[k] == static_cast<int>(a)) diag = k;
+    switch (surface[a]) {
+      case SurfaceRow::Interior: val[diag] = diagSum; break;
+      case SurfaceRow::Corrected: val[diag] = -2.0 / ps.rho(a) * fullSupportK; break;
+      case SurfaceRow::Dirichlet: val[diag] = 1.0; break;
+    }
+  }
+}
+
+void setPressureRhs(const ScalarView& divergence, double dt, const std::vector<SurfaceRow>& surface,
+                    PressureSystem& sys) {
+  const std::size_t n = sys.rows();
+  if (sys.rhs.extent(0) != n) sys.rhs = ScalarView("pressure rhs", n);
+  for (std::size_t a = 0; a < n; ++a)
+    sys.rhs(a) = surface[a] == SurfaceRow::Dirichlet ? 0.0 : -divergence(a) / dt;
+}
+
+template void assemblePressureMatrix<2>(const Neighbourhood<2>&, const std::vector<SurfaceRow>&, double,
+                                        PressureSystem&, double);
+template void assemblePressureMatrix<3>(const Neighbourhood<3>&, const std::vector<SurfaceRow>&, double,
+                                        PressureSystem&, double);
+
+}  // namespace plunge

@@ -1,0 +1,42 @@
+// The pressure Poisson equation div(grad p / rho) = div u* / dt as a sparse system A p = b in
+// CSR form, assembled straight from the neighbour lists. plunge assembles the *negated*
+// Cummins-Rudman Laplacian (Eq. 9), which is symmetric positive (semi-)definite for equal
+// particle volumes, so CG applies:
+//   A_aa = -sum_b c_ab,  A_ab = c_ab,  c_ab = V_b 4/(rho_a + rho_b) F_ab  (< 0),
+//   b_a  = -(div u*)_a / dt.
+// Rows: every owned particle (fluid, wall and body, Koshizuka-style walls). Columns: local
+// particle indices (owned then ghost), so a Tpetra column map is the particles' global ids.
+#pragma once
+
+#include "physics/FreeSurface.hpp"
+#include "physics/Neighbourhood.hpp"
+
+#include <vector>
+
+namespace plunge {
+
+struct PressureSystem {
+  IntView rowPtr;      // nRows + 1
+  IntView cols;        // sorted per row, the diagonal included
+  ScalarView values;
+  ScalarView rhs;
+
+  std::size_t rows() const { return rowPtr.extent(0) == 0 ? 0 : rowPtr.extent(0) - 1; }
+};
+
+// Graph: row a holds a and its neighbours, sorted.
+void buildPressureGraph(const NeighbourList& list, PressureSystem& sys);
+
+// Values of A from the current positions. `surface` comes from FreeSurfaceCondition::classify:
+// Corrected rows get the diagonal -(2/rho_a) K (K = fullSupportK, the missing neighbours at
+// p = 0); Dirichlet rows become identity rows. The graph must match `nb.list`.
+template <int Dim>
+void assemblePressureMatrix(const Neighbourhood<Dim>& nb, const std::vector<SurfaceRow>& surface,
+                            double fullSupportK, PressureSystem& sys,
+                            double etaOverH = kDefaultEtaOverH);
+
+// Sets b = -div / dt, and b = 0 on Dirichlet rows.
+void setPressureRhs(const ScalarView& divergence, double dt, const std::vector<SurfaceRow>& surface,
+                    PressureSystem& sys);
+
+}  // namespace plunge

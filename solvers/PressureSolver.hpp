@@ -1,0 +1,59 @@
+// Solves the assembled pressure system with Belos and an Ifpack2 or MueLu preconditioner, all
+// chosen in the scene's "Linear Solver" sublist. This header keeps Trilinos' solver headers out
+// of the rest of plunge: only PressureSolver.cpp includes Tpetra/Belos/Ifpack2/MueLu.
+//
+// The Tpetra graph is built once and reused while the CSR structure is unchanged (values are
+// refilled); the preconditioner's symbolic set-up (Ifpack2 initialize(), MueLu hierarchy
+// structure) is reused with it.
+#pragma once
+
+#include "core/Types.hpp"
+#include "physics/PressureSystem.hpp"
+
+#include <Teuchos_ParameterList.hpp>
+
+#include <memory>
+#include <string>
+
+namespace plunge {
+
+struct SolveReport {
+  int iterations = 0;
+  double relativeResidual = 0.0;  // ||b - A x|| / ||b||, computed after the solve
+  double tolerance = 0.0;
+  bool converged = false;
+  bool graphReused = false;
+  double tPrecond = 0.0;          // wall seconds: preconditioner set-up
+  double tSolve = 0.0;            // wall seconds: Krylov iterations
+};
+
+// The valid "Linear Solver" sublist (defaults, docs and validators).
+Teuchos::RCP<const Teuchos::ParameterList> linearSolverValidParameters();
+
+// Checks what the generic validation cannot: the Belos solver name, the Ifpack2 preconditioner
+// name and the keys of the pass-through "Solver Parameters" sublist. Throws InputError naming
+// `source`, the parameter path and the allowed values.
+void checkLinearSolverNames(const Teuchos::ParameterList& linearSolver, const std::string& source);
+
+class PressureSolver {
+ public:
+  // `params`: a validated "Linear Solver" sublist.
+  explicit PressureSolver(const Teuchos::ParameterList& params);
+  ~PressureSolver();
+  PressureSolver(const PressureSolver&) = delete;
+  PressureSolver& operator=(const PressureSolver&) = delete;
+
+  // Solves sys for p (in: initial guess, out: solution) of the first sys.rows() entries of the
+  // particle set whose global ids are `gid` (owned first, then ghosts referenced by sys.cols).
+  // A solve that does not converge throws std::runtime_error with the iterations and residual,
+  // unless "On Failure" is "Warn" (then it prints a warning and returns the report).
+  SolveReport solve(const PressureSystem& sys, const GlobalIdView& gid, ScalarView p);
+
+  std::string description() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace plunge

@@ -1,0 +1,162 @@
+// Solver wiring: every preset in parameter-lists/ gives the same pressure, graph and
+// preconditioner reuse, non-convergence reporting, and clear errors for bad names.
+#include "PoissonProblem.hpp"
+#include "io/ParameterTools.hpp"
+#include "io/Scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace plunge;
+namespace fs = std::filesystem;
+
+namespace {
+std::vector<fs::path> presets() {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(parameterListsDirectory()))
+    if (e.path().extension() == ".xml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / ("plunge-solver-test-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / name) << text;
+  return (dir / name).string();
+}
+
+std::string messageOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kPresetTemplate = R"(<ParameterList name="Linear Solver">
+  <Parameter name="Solver Type" type="string" value="%SOLVER%"/>
+  <Parameter name="Preconditioner Type" type="string" value="%PREC%"/>
+  %EXTRA%
+</ParameterList>)";
+
+std::string preset(const std::string& solver, const std::string& prec, const std::string& extra = "") {
+  std::string s = kPresetTemplate;
+  s.replace(s.find("%SOLVER%"), 8, solver);
+  s.replace(s.find("%PREC%"), 6, prec);
+  s.replace(s.find("%EXTRA%"), 7, extra);
+  return s;
+}
+}  // namespace
+
+TEST(PressureSolver, EveryPresetGivesTheSamePressure) {
+  const auto files = presets();
+  ASSERT_GE(files.size(), 4u);
+  std::vector<double> reference;
+  for (const auto& f : files) {
+    auto params = loadSublistFile(f.string());
+    params->sublist("Solver Parameters").set("Convergence Tolerance", 1e-12);
+    const auto r = test::solvePoissonBall<2>(0.05, FreeSurfaceSettings{}, *params);
+    std::cout << f.filename().string() << ": " << r.report.iterations << " iterations, residual "
+              << r.report.relativeResidual << ", precond " << r.report.tPrecond << " s, solve "
+              << r.report.tSolve << " s\n";
+    EXPECT_TRUE(r.report.converged) << f;
+    EXPECT_LE(r.report.relativeResidual, 1e-11) << f;
+    if (reference.empty()) {
+      reference = r.p;
+      continue;
+    }
+    double diff = 0.0, scale = 0.0;
+    for (std::size_t i = 0; i < r.p.size(); ++i) {
+      diff = std::max(diff, std::abs(r.p[i] - reference[i]));
+      scale = std::max(scale, std::abs(reference[i]));
+    }
+    EXPECT_LT(diff / scale, 1e-6) << f;
+  }
+}
+
+TEST(PressureSolver, ReusesGraphWhileStructureIsUnchanged) {
+  // A 1D-like chain of particles is enough to exercise the cache.
+  ParticleBuilder<2> b;
+  b.add(fillEllipsoid<2>({0.0, 0.0}, {1.0, 1.0}, 0.1), ParticleKind::Fluid, 1.0, 0.1);
+  auto ps = b.build();
+  Domain<2> dom;
+  dom.lo = {-1.5, -1.5};
+  dom.hi = {1.5, 1.5};
+  Kernel<2> k(KernelType::WendlandC2, 0.15);
+  NeighbourList list;
+  NeighbourSearch<2>(dom, k.supportRadius()).build(ps, list);
+  Neighbourhood<2> nb{ps, list, k, dom};
+  FreeSurfaceCondition<2> fsc(FreeSurfaceSettings{}, k, 0.1);
+  std::vector<SurfaceRow> rows;
+  fsc.classify(nb, 1.0, rows);
+  PressureSystem sys;
+  buildPressureGraph(list, sys);
+  assemblePressureMatrix<2>(nb, rows, fsc.fullSupportK(), sys);
+  for (std::size_t a = 0; a < sys.rows(); ++a) sys.rhs(a) = 1.0;
+
+  for (const char* package : {"Ifpack2", "MueLu"}) {
+    Teuchos::ParameterList params = *linearSolverValidParameters();
+    params.set("Preconditioner Package", package);
+    params.sublist("Solver Parameters").set("Convergence Tolerance", 1e-12);
+    PressureSolver solver(params);
+    ScalarView p1("p1", ps.size()), p2("p2", ps.size());
+    const auto first = solver.solve(sys, ps.gid, p1);
+    EXPECT_FALSE(first.graphReused);
+    // Same graph, matrix doubled: the graph is reused and the solution halves.
+    for (std::size_t i = 0; i < sys.values.extent(0); ++i) sys.values(i) *= 2.0;
+    const auto second = solver.solve(sys, ps.gid, p2);
+    EXPECT_TRUE(second.graphReused) << package;
+    for (std::size_t i = 0; i < ps.size(); ++i) EXPECT_NEAR(p2(i), 0.5 * p1(i), 1e-9 * std::abs(p1(0)));
+    for (std::size_t i = 0; i < sys.values.extent(0); ++i) sys.values(i) *= 0.5;
+  }
+}
+
+TEST(PressureSolver, NonConvergenceIsAnErrorOrAWarning) {
+  Teuchos::ParameterList params = *linearSolverValidParameters();
+  params.sublist("Solver Parameters").set("Maximum Iterations", 1);
+  params.set("Preconditioner Package", "None");
+  const std::string msg = messageOf([&] { test::solvePoissonBall<2>(0.05, FreeSurfaceSettings{}, params); });
+  EXPECT_NE(msg.find("did not converge"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("1 iterations"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("relative residual"), std::string::npos) << msg;
+  params.set("On Failure", "Warn");
+  const auto r = test::solvePoissonBall<2>(0.05, FreeSurfaceSettings{}, params);
+  EXPECT_FALSE(r.report.converged);
+  EXPECT_GT(r.report.relativeResidual, 1e-8);
+}
+
+TEST(PressureSolver, BadNamesAreClearErrors) {
+  std::string msg = messageOf([] { loadSublistFile(writeTemp("bad-solver.xml", preset("BiCGStabb", "ILUT"))); });
+  EXPECT_NE(msg.find("bad-solver.xml"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("Linear Solver/Solver Type"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("BICGSTAB"), std::string::npos) << msg;  // the allowed list
+
+  msg = messageOf([] { loadSublistFile(writeTemp("bad-prec.xml", preset("GMRES", "ILUTT"))); });
+  EXPECT_NE(msg.find("Linear Solver/Preconditioner Type"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("RILUK"), std::string::npos) << msg;
+
+  msg = messageOf([] {
+    loadSublistFile(writeTemp("bad-key.xml", preset("GMRES", "ILUT", R"(<Parameter name="Solver Typo" type="int" value="1"/>)")));
+  });
+  EXPECT_NE(msg.find("bad-key.xml"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("Solver Typo"), std::string::npos) << msg;
+
+  msg = messageOf([] {
+    loadSublistFile(writeTemp("bad-belos-key.xml",
+                              preset("GMRES", "ILUT",
+                                     R"(<ParameterList name="Solver Parameters"><Parameter name="Maximum Iteration" type="int" value="3"/></ParameterList>)")));
+  });
+  EXPECT_NE(msg.find("Solver Parameters/Maximum Iteration"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("Maximum Iterations"), std::string::npos) << msg;
+
+  msg = messageOf([] {
+    loadSublistFile(writeTemp("bad-package.xml",
+                              preset("GMRES", "ILUT", R"(<Parameter name="Preconditioner Package" type="string" value="Ifpack"/>)")));
+  });
+  EXPECT_NE(msg.find("Preconditioner Package"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("MueLu"), std::string::npos) << msg;
+}
