@@ -3,13 +3,15 @@
 #include "core/Kernel.hpp"
 #include "io/ParameterTools.hpp"
 #include "physics/FreeSurface.hpp"
+#include "physics/ModuleRegistry.hpp"
 #include "physics/Operators.hpp"
 #include "solvers/PressureSolver.hpp"
 
 #include <Teuchos_Array.hpp>
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 
-#include <filesystem>
+#include <algorithm>
+#include <cmath>
 
 #ifndef PLUNGE_PARAMETER_LISTS_DIR
 #define PLUNGE_PARAMETER_LISTS_DIR "parameter-lists"
@@ -26,8 +28,11 @@ namespace {
 RCP<Teuchos::StringValidator> oneOf(const std::vector<std::string>& names) {
   return rcp(new Teuchos::StringValidator(Teuchos::Array<std::string>(names.begin(), names.end())));
 }
-RCP<Teuchos::EnhancedNumberValidator<double>> atLeast(double lo, double hi = 1e300) {
-  return rcp(new Teuchos::EnhancedNumberValidator<double>(lo, hi));
+RCP<Teuchos::EnhancedNumberValidator<double>> atLeast(double lo, double hi = HUGE_VAL) {
+  auto v = rcp(new Teuchos::EnhancedNumberValidator<double>());
+  v->setMin(lo);
+  if (hi != HUGE_VAL) v->setMax(hi);
+  return v;
 }
 RCP<Teuchos::EnhancedNumberValidator<int>> intRange(int lo, int hi) {
   return rcp(new Teuchos::EnhancedNumberValidator<int>(lo, hi));
@@ -41,7 +46,9 @@ RCP<const ParameterList> blockValidParameters(int dim) {
   auto make = [](int dim) {
     // Vector defaults with one entry per dimension.
     auto vec = [dim](double x, double y) {
-      Array<double> a{x, y};
+      Array<double> a;  // (not a{x, y}: that is Teuchos::Array's (size, value) constructor)
+      a.push_back(x);
+      a.push_back(y);
       if (dim == 3) a.push_back(y);
       return a;
     };
@@ -122,6 +129,49 @@ RCP<const ParameterList> sceneValidParameters() {
            oneOf(gradientFormNames()));
     pr.set("Surface Gradient Form", "Zero Ambient",
            "Pressure gradient at particles the free-surface condition corrects", oneOf(gradientFormNames()));
+    pr.set("Wall Divergence", "Non-Conservative",
+           "Velocity divergence on wall rows: Non-Conservative (Eq. 11), Zero (no source in the wall) or "
+           "Same As Fluid (the Divergence Form)",
+           oneOf({"Non-Conservative", "Zero", "Same As Fluid"}));
+    pr.set("Clamp Wall Suction", true,
+           "Clip negative wall pressures to 0 before the pressure gradient (a wall cannot pull fluid)");
+    pr.set("Laplacian Eta", kDefaultEtaOverH,
+           "eta / h of F_ab = r.gradW / (r^2 + eta^2) in the PPE Laplacian (0.1 = Cummins & Rudman; it "
+           "biases the Laplacian by -1.5 % at h = 1.5 dx)",
+           atLeast(1e-6, 0.5));
+
+    ParameterList& ph = s->sublist("Physics", false, "Modules composed into the step");
+    ph.set("Modules", "Body Force, Viscosity, Free Surface, Pressure Projection, Walls",
+           "Comma-separated physics modules, any of: " + [] {
+             std::string all;
+             for (const auto& n : moduleNames()) all += (all.empty() ? "" : ", ") + n;
+             return all;
+           }() + ". A module not named costs nothing.");
+    ph.sublist("Body Force", false, "Module 'Body Force'")
+        .set("Ramp Time", 0.0, "Gravity is ramped in over this time [s] (0: applied at once)", atLeast(0.0));
+    ParameterList& sh = ph.sublist("Shifting", false, "Module 'Shifting' (Lind et al. 2012)");
+    sh.set("Coefficient", 2.0, "A in D = A h |u|max dt", atLeast(0.0, 100.0));
+    sh.set("Surface Threshold", 0.95,
+           "Particles with a Shepard sum below this shift only along the surface", atLeast(0.0, 2.0));
+    sh.set("Maximum Shift", 0.1, "Largest shift per step, in particle spacings", atLeast(0.0, 1.0));
+
+    ParameterList& ts = s->sublist("Time Stepping", false, "Time integration");
+    ts.set("End Time", 1.0, "Simulated time to reach [s]", atLeast(0.0));
+    ts.set("Maximum Steps", 0, "Stop after this many steps (0: no limit)", intRange(0, 2000000000));
+    ts.set("Mode", "Adaptive", "Fixed: dt = Time Step; Adaptive: the smallest of the limits below",
+           oneOf({"Fixed", "Adaptive"}));
+    ts.set("Time Step", 1e-4, "Fixed time step [s]", atLeast(1e-12));
+    ts.set("Maximum Time Step", 1e-3, "Adaptive: upper bound of dt [s]", atLeast(1e-12));
+    ts.set("CFL Factor", 0.2, "Adaptive: dt <= factor h / |u|max", atLeast(1e-6, 10.0));
+    ts.set("Viscous Factor", 0.125, "Adaptive: dt <= factor h^2 / nu", atLeast(1e-6, 10.0));
+    ts.set("Force Factor", 0.25, "Adaptive: dt <= factor sqrt(h / |g|)", atLeast(1e-6, 10.0));
+
+    ParameterList& out = s->sublist("Output", false, "What the run writes");
+    out.set("Directory", "output", "Output folder (the command line's --output wins)");
+    out.set("Snapshot Interval", 0.0, "Write a particle snapshot every this much simulated time [s] (0: none)",
+            atLeast(0.0));
+    out.set("Snapshot Every Steps", 0, "Write a particle snapshot every N steps (0: none)", intRange(0, 2000000000));
+    out.set("Progress Interval", 2.0, "Seconds of wall clock between progress lines", atLeast(0.0));
 
     s->set("Linear Solver", *linearSolverValidParameters(),
            "Belos solver + Ifpack2/MueLu preconditioner of the PPE; include a preset from parameter-lists/");
@@ -158,6 +208,15 @@ void validateScene(ParameterList& p, const std::string& source) {
     for (const char* v : {"Lower Corner", "Upper Corner", "Centre", "Semi-Axes", "Initial Velocity",
                           "Initial Strain Rate"})
       checkLength(b, v, dim, where, source);
+  }
+  for (const auto& m : splitModuleList(p.sublist("Physics").get<std::string>("Modules"))) {
+    const auto names = moduleNames();
+    if (std::find(names.begin(), names.end(), m) == names.end()) {
+      std::string allowed;
+      for (const auto& n : names) allowed += (allowed.empty() ? "" : ", ") + n;
+      throw InputError(source + ": parameter 'Physics/Modules' names an unknown module '" + m +
+                       "'. Allowed: " + allowed);
+    }
   }
   checkLinearSolverNames(p.sublist("Linear Solver"), source);
 }

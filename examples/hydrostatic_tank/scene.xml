@@ -1,0 +1,50 @@
+<!-- Hydrostatic tank: water 1 m deep and 1 m wide at rest in an open tank with 3 wall layers.
+     Expected: p = rho g (H - y) within 1 % away from the first row; max speed < 1e-3 sqrt(gH). -->
+<ParameterList name="Scene">
+  <Parameter name="Name" type="string" value="hydrostatic_tank"/>
+  <ParameterList name="Domain">
+    <Parameter name="Dimension" type="int" value="2"/>
+    <Parameter name="Lower Corner" type="Array(double)" value="{-0.1, -0.1}"/>
+    <Parameter name="Upper Corner" type="Array(double)" value="{1.1, 1.4}"/>
+  </ParameterList>
+  <ParameterList name="Fluid">
+    <Parameter name="Density" type="double" value="1000.0"/>
+    <Parameter name="Viscosity" type="double" value="1.0e-3"/>
+    <Parameter name="Gravity" type="Array(double)" value="{0.0, -9.81}"/>
+  </ParameterList>
+  <ParameterList name="Geometry">
+    <Parameter name="Particle Spacing" type="double" value="0.02"/>
+    <ParameterList name="Blocks">
+      <ParameterList name="Water">
+        <Parameter name="Kind" type="string" value="Fluid"/>
+        <Parameter name="Lower Corner" type="Array(double)" value="{0.0, 0.0}"/>
+        <Parameter name="Upper Corner" type="Array(double)" value="{1.0, 1.0}"/>
+      </ParameterList>
+      <ParameterList name="Tank">
+        <Parameter name="Kind" type="string" value="Wall"/>
+        <Parameter name="Lower Corner" type="Array(double)" value="{0.0, 0.0}"/>
+        <Parameter name="Upper Corner" type="Array(double)" value="{1.0, 1.2}"/>
+        <Parameter name="Layers" type="int" value="3"/>
+        <Parameter name="Walled Faces" type="string" value="left right bottom"/>
+      </ParameterList>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Physics">
+    <Parameter name="Modules" type="string" value="Body Force, Viscosity, Free Surface, Pressure Projection, Walls"/>
+    <ParameterList name="Body Force">
+      <Parameter name="Ramp Time" type="double" value="0.2"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Time Stepping">
+    <Parameter name="End Time" type="double" value="4.0"/>
+    <Parameter name="Mode" type="string" value="Adaptive"/>
+    <Parameter name="Maximum Time Step" type="double" value="2.0e-3"/>
+  </ParameterList>
+  <ParameterList name="Linear Solver">
+    <Parameter name="Include" type="string" value="bicgstab-ilut.xml"/>
+  </ParameterList>
+  <ParameterList name="Output">
+    <Parameter name="Directory" type="string" value="output/hydrostatic_tank"/>
+    <Parameter name="Snapshot Interval" type="double" value="0.5"/>
+  </ParameterList>
+</ParameterList>

@@ -1,0 +1,193 @@
+#include "io/Run.hpp"
+
+#include "io/Snapshot.hpp"
+#include "physics/Simulation.hpp"
+
+#include <Teuchos_XMLParameterListHelpers.hpp>
+#include <omp.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace plunge {
+
+namespace fs = std::filesystem;
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+std::string clockText(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "--:--";
+  const long s = std::lround(seconds);
+  char buf[32];
+  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  else std::snprintf(buf, sizeof buf, "%02ld:%02ld", s / 60, s % 60);
+  return buf;
+}
+
+template <int Dim>
+void writeParticles(const fs::path& dir, const Simulation<Dim>& sim, std::vector<XdmfEntry>& series) {
+  const auto& ps = sim.particles();
+  SnapshotFields f;
+  f.dim = Dim;
+  f.n = ps.size();
+  f.position = ps.x.data();
+  f.velocity = ps.v.data();
+  f.pressure = ps.p.data();
+  f.density = ps.rho.data();
+  f.kind = ps.kind.data();
+  f.body = ps.body.data();
+  f.id = ps.gid.data();
+  f.time = sim.time();
+  f.step = sim.stepCount();
+  const std::string name = snapshotFileName(sim.stepCount());
+  if (!series.empty() && series.back().h5File == name) return;  // already written at this step
+  writeSnapshot((dir / name).string(), f);
+  series.push_back({name, sim.time()});
+  writeXdmfSeries((dir / "particles.xmf").string(), series, readSnapshot((dir / name).string()));
+}
+
+// Progress on stderr: rewritten in place on a terminal, plain periodic lines otherwise.
+class Progress {
+ public:
+  Progress(double endTime, double interval) : end_(endTime), interval_(interval), tty_(isatty(2)) {}
+  void update(double t, long long step, bool force = false) {
+    const auto now = Clock::now();
+    const double wall = std::chrono::duration<double>(now - start_).count();
+    if (!force && std::chrono::duration<double>(now - last_).count() < interval_) return;
+    last_ = now;
+    const double frac = end_ > 0 ? std::min(1.0, t / end_) : 1.0;
+    const double sps = wall > 0 ? (step - firstStep_) / wall : 0.0;
+    const double eta = frac > firstFrac_ ? wall * (1.0 - frac) / (frac - firstFrac_) : NAN;
+    std::ostringstream line;
+    line << "t = " << std::setprecision(5) << t << " s  " << std::fixed << std::setprecision(1)
+         << 100.0 * frac << " %  step " << step << "  " << std::setprecision(1) << sps
+         << " steps/s  elapsed " << clockText(wall) << "  ETA " << clockText(eta);
+    if (tty_) std::cerr << "\r" << line.str() << "   " << std::flush;
+    else std::cerr << line.str() << "\n";
+  }
+  void start(double t, long long step) {
+    firstStep_ = step;
+    firstFrac_ = end_ > 0 ? t / end_ : 0.0;
+  }
+  void finish() {
+    if (tty_) std::cerr << "\n";
+  }
+
+ private:
+  double end_, interval_;
+  bool tty_;
+  Clock::time_point start_ = Clock::now(), last_ = Clock::now();
+  long long firstStep_ = 0;
+  double firstFrac_ = 0.0;
+};
+
+template <int Dim>
+int run(const SceneInput& scene, const RunOptions& options) {
+  const auto& p = *scene.params;
+  const auto& out = p.sublist("Output");
+  const fs::path dir = options.outputDir.empty() ? fs::path(out.get<std::string>("Directory")) : fs::path(options.outputDir);
+  fs::create_directories(dir);
+  // The fully resolved scene, so the run can be repeated from its output alone.
+  Teuchos::writeParameterListToXmlFile(p, (dir / "scene.resolved.xml").string());
+
+  Simulation<Dim> sim(p);
+  const auto& ps = sim.particles();
+  std::cout << "plunge: " << scene.path << " (" << Dim << "D), " << ps.size() << " particles: "
+            << ps.count(ParticleKind::Fluid) << " fluid, " << ps.count(ParticleKind::Wall) << " wall, "
+            << ps.count(ParticleKind::Body) << " body; " << omp_get_max_threads() << " threads\n";
+  std::cout << "modules:";
+  for (const auto& m : sim.composedModules()) std::cout << " [" << m << "]";
+  std::cout << "\npressure solver: " << sim.solverDescription() << "\noutput: " << dir.string() << "\n";
+
+  std::ofstream csv(dir / "diagnostics.csv");
+  csv << "step,time,dt,ppe_iterations,ppe_residual,max_speed,fluid_ke,fluid_pe,volume,"
+         "t_neighbours,t_assembly,t_precond,t_solve,t_other\n";
+  csv << std::setprecision(10);
+  std::vector<XdmfEntry> series;
+  const double snapInterval = out.get<double>("Snapshot Interval");
+  const int snapEvery = out.get<int>("Snapshot Every Steps");
+  double nextSnapshot = snapInterval > 0 ? sim.time() : 1e300;
+  if (snapInterval > 0 || snapEvery > 0) writeParticles(dir, sim, series);
+  nextSnapshot += snapInterval;
+
+  Progress progress(sim.endTime(), out.get<double>("Progress Interval"));
+  progress.start(sim.time(), sim.stepCount());
+  StepTimings total;
+  long long iterSum = 0, steps = 0;
+  int iterMax = 0;
+  const auto wall0 = Clock::now();
+  try {
+    while (!sim.finished()) {
+      sim.step();
+      const StepDiagnostics d = sim.diagnostics();
+      csv << d.step << ',' << d.time << ',' << d.dt << ',' << d.ppeIterations << ',' << d.ppeResidual << ','
+          << d.maxSpeed << ',' << d.fluidKE << ',' << d.fluidPE << ',' << d.volume << ',' << d.timings.neighbours
+          << ',' << d.timings.assembly << ',' << d.timings.precond << ',' << d.timings.solve << ','
+          << d.timings.other << '\n';
+      total.neighbours += d.timings.neighbours;
+      total.assembly += d.timings.assembly;
+      total.precond += d.timings.precond;
+      total.solve += d.timings.solve;
+      total.other += d.timings.other;
+      iterSum += d.ppeIterations;
+      iterMax = std::max(iterMax, d.ppeIterations);
+      ++steps;
+      if (sim.time() >= nextSnapshot * (1 - 1e-12) || (snapEvery > 0 && sim.stepCount() % snapEvery == 0)) {
+        writeParticles(dir, sim, series);
+        while (nextSnapshot <= sim.time() * (1 + 1e-12)) nextSnapshot += snapInterval;
+      }
+      progress.update(sim.time(), sim.stepCount());
+    }
+  } catch (const std::exception& e) {
+    progress.finish();
+    csv.flush();
+    std::cerr << "plunge: run failed at " << e.what() << "\n";
+    writeParticles(dir, sim, series);  // the last good state (the step restored it)
+    std::cerr << "plunge: last good state written to " << (dir / snapshotFileName(sim.stepCount())).string()
+              << "\n";
+    return 1;
+  }
+  progress.update(sim.time(), sim.stepCount(), true);
+  progress.finish();
+  writeParticles(dir, sim, series);  // always the final state
+  const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+
+  const double sum = total.neighbours + total.assembly + total.precond + total.solve + total.other;
+  auto row = [&](const char* name, double t) {
+    std::cout << "  " << std::left << std::setw(22) << name << std::right << std::fixed << std::setprecision(3)
+              << std::setw(10) << t << " s " << std::setw(6) << std::setprecision(1)
+              << (sum > 0 ? 100 * t / sum : 0.0) << " %\n";
+  };
+  std::cout << "\nrun finished: " << steps << " steps to t = " << sim.time() << " s in " << std::fixed
+            << std::setprecision(2) << wall << " s wall (" << (wall > 0 ? steps / wall : 0.0) << " steps/s, "
+            << std::scientific << std::setprecision(3)
+            << (wall > 0 ? double(steps) * ps.size() / wall / omp_get_max_threads() : 0.0)
+            << " particle-steps/s per thread)\n" << std::defaultfloat;
+  row("neighbour search", total.neighbours);
+  row("PPE assembly", total.assembly);
+  row("preconditioner", total.precond);
+  row("Krylov solve", total.solve);
+  row("other", total.other);
+  std::cout << "  PPE iterations: mean " << std::setprecision(1) << std::fixed
+            << (steps ? double(iterSum) / steps : 0.0) << ", max " << iterMax << "\n"
+            << "output: " << fs::absolute(dir).string() << " (diagnostics.csv, " << series.size()
+            << " snapshots, particles.xmf for ParaView)\n";
+  return 0;
+}
+}  // namespace
+
+int runScene(const SceneInput& scene, const RunOptions& options) {
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  return scene.dimension == 3 ? run<3>(scene, options) : run<2>(scene, options);
+}
+
+}  // namespace plunge

@@ -1,0 +1,371 @@
+// HDF5 snapshot writer/reader and XDMF series index; see Snapshot.hpp for the file layout.
+#include "io/Snapshot.hpp"
+
+#include <hdf5.h>
+
+#include <charconv>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <system_error>
+
+namespace plunge {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Owns one HDF5 identifier so every exit path, including exceptions, releases it.
+class Handle {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {}
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  ~Handle() { close(); }
+  bool valid() const { return id_ >= 0; }
+  hid_t get() const { return id_; }
+  // Explicit close for the file, whose close is where buffered data is written and can fail.
+  herr_t close() {
+    const herr_t status = id_ >= 0 ? closer_(id_) : 0;
+    id_ = H5I_INVALID_HID;
+    return status;
+  }
+
+ private:
+  hid_t id_;
+  Closer closer_;
+};
+
+// Turns off HDF5's printing of its error stack for the duration of one call, so failures reach the
+// caller only as exceptions; the previous handler is restored afterwards.
+class QuietHdf5Errors {
+ public:
+  QuietHdf5Errors() {
+    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
+  QuietHdf5Errors(const QuietHdf5Errors&) = delete;
+  QuietHdf5Errors& operator=(const QuietHdf5Errors&) = delete;
+  ~QuietHdf5Errors() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
+
+ private:
+  H5E_auto2_t func_ = nullptr;
+  void* data_ = nullptr;
+};
+
+// The innermost description on HDF5's error stack (the most specific one, e.g. the OS error of a
+// failed open), then clears the stack so it does not leak into later calls.
+std::string hdf5ErrorDetail() {
+  std::string detail;
+  H5Ewalk2(
+      H5E_DEFAULT, H5E_WALK_UPWARD,
+      [](unsigned, const H5E_error2_t* err, void* out) -> herr_t {
+        auto& s = *static_cast<std::string*>(out);
+        if (s.empty() && err->desc && *err->desc) s = err->desc;
+        return 0;
+      },
+      &detail);
+  H5Eclear2(H5E_DEFAULT);
+  return detail;
+}
+
+[[noreturn]] void fail(const char* function, const std::string& path, const std::string& step) {
+  std::string msg = std::string(function) + ": '" + path + "': " + step + " failed";
+  const std::string detail = hdf5ErrorDetail();
+  if (!detail.empty()) msg += " (" + detail + ")";
+  throw std::runtime_error(msg);
+}
+
+// ---- writing -------------------------------------------------------------------------------------
+
+struct Writer {
+  hid_t file;
+  hid_t dcpl;
+  const std::string& path;
+
+  // cols == 0: 1-D dataset of `rows`; otherwise rows x cols.
+  void dataset(const char* name, hid_t fileType, hid_t memType, const void* data, hsize_t rows,
+               hsize_t cols) const {
+    const std::string what = std::string("dataset '") + name + "'";
+    const hsize_t dims[2] = {rows, cols};
+    Handle space(H5Screate_simple(cols ? 2 : 1, dims, nullptr), H5Sclose);
+    if (!space.valid()) fail("writeSnapshot", path, "creating dataspace of " + what);
+    Handle set(H5Dcreate2(file, name, fileType, space.get(), H5P_DEFAULT, dcpl, H5P_DEFAULT),
+               H5Dclose);
+    if (!set.valid()) fail("writeSnapshot", path, "creating " + what);
+    // HDF5 rejects a null buffer even for zero elements.
+    if (rows > 0 && H5Dwrite(set.get(), memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+      fail("writeSnapshot", path, "writing " + what);
+  }
+
+  void attribute(const char* name, hid_t fileType, hid_t memType, const void* value) const {
+    const std::string what = std::string("attribute '") + name + "'";
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+    if (!space.valid()) fail("writeSnapshot", path, "creating dataspace of " + what);
+    Handle attr(H5Acreate2(file, name, fileType, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    if (!attr.valid()) fail("writeSnapshot", path, "creating " + what);
+    if (H5Awrite(attr.get(), memType, value) < 0) fail("writeSnapshot", path, "writing " + what);
+  }
+};
+
+void writeFile(const std::string& tmpPath, const std::string& path, const SnapshotFields& f) {
+  // Data set creation properties: contiguous (no chunking, no gzip) and no fill-value pass, since
+  // every element is written anyway; both are for speed.
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  if (!dcpl.valid() || H5Pset_layout(dcpl.get(), H5D_CONTIGUOUS) < 0 ||
+      H5Pset_fill_time(dcpl.get(), H5D_FILL_TIME_NEVER) < 0)
+    fail("writeSnapshot", path, "setting dataset properties");
+
+  Handle file(H5Fcreate(tmpPath.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+  if (!file.valid()) fail("writeSnapshot", path, "creating temporary file '" + tmpPath + "'");
+
+  const Writer w{file.get(), dcpl.get(), path};
+  // Explicit little-endian file types keep the files identical across platforms.
+  const int dimension = f.dim;
+  const long long step = f.step;
+  w.attribute("time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &f.time);
+  w.attribute("step", H5T_STD_I64LE, H5T_NATIVE_LLONG, &step);
+  w.attribute("dimension", H5T_STD_I32LE, H5T_NATIVE_INT, &dimension);
+
+  const hsize_t n = f.n;
+  const hsize_t d = static_cast<hsize_t>(f.dim);
+  if (f.position) w.dataset("position", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, f.position, n, d);
+  if (f.velocity) w.dataset("velocity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, f.velocity, n, d);
+  if (f.pressure) w.dataset("pressure", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, f.pressure, n, 0);
+  if (f.density) w.dataset("density", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, f.density, n, 0);
+  if (f.kind) w.dataset("kind", H5T_STD_I32LE, H5T_NATIVE_INT, f.kind, n, 0);
+  if (f.body) w.dataset("body", H5T_STD_I32LE, H5T_NATIVE_INT, f.body, n, 0);
+  if (f.id) w.dataset("id", H5T_STD_I64LE, H5T_NATIVE_LLONG, f.id, n, 0);
+
+  if (file.close() < 0) fail("writeSnapshot", path, "closing temporary file '" + tmpPath + "'");
+}
+
+// Renames a complete temp file onto its final name; on failure removes it and throws.
+void commit(const char* function, const std::string& tmpPath, const std::string& path) {
+  std::error_code ec;
+  fs::rename(tmpPath, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(tmpPath, ignored);
+    throw std::runtime_error(std::string(function) + ": '" + path + "': renaming '" + tmpPath +
+                             "' failed (" + ec.message() + ")");
+  }
+}
+
+// ---- reading -------------------------------------------------------------------------------------
+
+struct Reader {
+  hid_t file;
+  const std::string& path;
+  int dim = 0;
+  std::size_t n = 0;
+  bool haveN = false;  // n is fixed by the first dataset read; the rest must agree
+
+  bool exists(const char* name) const {
+    const htri_t e = H5Lexists(file, name, H5P_DEFAULT);
+    if (e < 0) fail("readSnapshot", path, std::string("looking up dataset '") + name + "'");
+    return e > 0;
+  }
+
+  // Reads dataset `name` if present: rank 1 for vector == false, otherwise n x dim.
+  template <class T>
+  std::vector<T> dataset(const char* name, bool vector, hid_t memType, H5T_class_t typeClass) {
+    std::vector<T> out;
+    if (!exists(name)) return out;
+    const std::string what = std::string("dataset '") + name + "'";
+    Handle set(H5Dopen2(file, name, H5P_DEFAULT), H5Dclose);
+    if (!set.valid()) fail("readSnapshot", path, "opening " + what);
+    Handle type(H5Dget_type(set.get()), H5Tclose);
+    if (!type.valid() || H5Tget_class(type.get()) != typeClass)
+      fail("readSnapshot", path, "checking the element type of " + what);
+    Handle space(H5Dget_space(set.get()), H5Sclose);
+    const int rank = space.valid() ? H5Sget_simple_extent_ndims(space.get()) : -1;
+    hsize_t dims[2] = {0, 0};
+    if (rank != (vector ? 2 : 1) || H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 0 ||
+        (vector && dims[1] != static_cast<hsize_t>(dim)))
+      fail("readSnapshot", path, "checking the shape of " + what);
+    if (haveN && dims[0] != n) fail("readSnapshot", path, "checking the length of " + what);
+    n = dims[0];
+    haveN = true;
+    out.resize(n * (vector ? dim : 1));
+    if (!out.empty() &&
+        H5Dread(set.get(), memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
+      fail("readSnapshot", path, "reading " + what);
+    return out;
+  }
+
+  void attribute(const char* name, hid_t memType, void* value) const {
+    const std::string what = std::string("attribute '") + name + "'";
+    if (H5Aexists(file, name) <= 0) fail("readSnapshot", path, "finding " + what);
+    Handle attr(H5Aopen(file, name, H5P_DEFAULT), H5Aclose);
+    if (!attr.valid()) fail("readSnapshot", path, "opening " + what);
+    // Exactly one element, or H5Aread would overrun `value`.
+    Handle space(H5Aget_space(attr.get()), H5Sclose);
+    if (!space.valid() || H5Sget_simple_extent_npoints(space.get()) != 1)
+      fail("readSnapshot", path, "checking the shape of " + what);
+    if (H5Aread(attr.get(), memType, value) < 0) fail("readSnapshot", path, "reading " + what);
+  }
+};
+
+// ---- XDMF ----------------------------------------------------------------------------------------
+
+std::string xmlEscape(const std::string& s) {
+  std::string out;
+  out.reserve(s.size());
+  for (const char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+// Shortest text that reads back as exactly the same double, so ParaView's times match the files'.
+std::string exactDouble(double x) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, res.ptr);
+}
+
+struct XdmfField {
+  const char* name;
+  bool vector;
+  const char* numberType;
+  int precision;
+  std::size_t size;  // elements in layout
+};
+
+}  // namespace
+
+void writeSnapshot(const std::string& path, const SnapshotFields& fields) {
+  if (fields.dim != 2 && fields.dim != 3)
+    throw std::invalid_argument("writeSnapshot: '" + path + "': dimension must be 2 or 3, not " +
+                                std::to_string(fields.dim));
+  const QuietHdf5Errors quiet;
+  const std::string tmpPath = path + ".tmp";
+  try {
+    writeFile(tmpPath, path, fields);
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove(tmpPath, ignored);
+    throw;
+  }
+  commit("writeSnapshot", tmpPath, path);
+}
+
+std::string snapshotFileName(long long step) {
+  if (step < 0)
+    throw std::invalid_argument("snapshotFileName: negative step " + std::to_string(step));
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "particles_%06lld.h5", step);
+  return buf;
+}
+
+SnapshotData readSnapshot(const std::string& path) {
+  const QuietHdf5Errors quiet;
+  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!file.valid()) fail("readSnapshot", path, "opening the file");
+
+  SnapshotData s;
+  Reader r{file.get(), path};
+  r.attribute("time", H5T_NATIVE_DOUBLE, &s.time);
+  r.attribute("step", H5T_NATIVE_LLONG, &s.step);
+  r.attribute("dimension", H5T_NATIVE_INT, &s.dim);
+  if (s.dim != 2 && s.dim != 3)
+    throw std::runtime_error("readSnapshot: '" + path + "': attribute 'dimension' is " +
+                             std::to_string(s.dim) + ", not 2 or 3");
+  r.dim = s.dim;
+
+  s.position = r.dataset<double>("position", true, H5T_NATIVE_DOUBLE, H5T_FLOAT);
+  s.velocity = r.dataset<double>("velocity", true, H5T_NATIVE_DOUBLE, H5T_FLOAT);
+  s.pressure = r.dataset<double>("pressure", false, H5T_NATIVE_DOUBLE, H5T_FLOAT);
+  s.density = r.dataset<double>("density", false, H5T_NATIVE_DOUBLE, H5T_FLOAT);
+  s.kind = r.dataset<int>("kind", false, H5T_NATIVE_INT, H5T_INTEGER);
+  s.body = r.dataset<int>("body", false, H5T_NATIVE_INT, H5T_INTEGER);
+  s.id = r.dataset<long long>("id", false, H5T_NATIVE_LLONG, H5T_INTEGER);
+  s.n = r.n;
+  return s;
+}
+
+void writeXdmfSeries(const std::string& xmfPath, const std::vector<XdmfEntry>& entries,
+                     const SnapshotData& layout) {
+  const std::size_t n = layout.n;
+  const std::size_t d = static_cast<std::size_t>(layout.dim);
+  if (d != 2 && d != 3)
+    throw std::invalid_argument("writeXdmfSeries: '" + xmfPath + "': layout dimension must be 2 or 3");
+  const XdmfField fields[] = {
+      {"position", true, "Float", 8, layout.position.size()},
+      {"velocity", true, "Float", 8, layout.velocity.size()},
+      {"pressure", false, "Float", 8, layout.pressure.size()},
+      {"density", false, "Float", 8, layout.density.size()},
+      {"kind", false, "Int", 4, layout.kind.size()},
+      {"body", false, "Int", 4, layout.body.size()},
+      {"id", false, "Int", 8, layout.id.size()},
+  };
+  if (layout.position.empty())
+    throw std::invalid_argument("writeXdmfSeries: '" + xmfPath + "': layout has no positions");
+  for (const XdmfField& f : fields)
+    if (f.size != 0 && f.size != n * (f.vector ? d : 1))
+      throw std::invalid_argument("writeXdmfSeries: '" + xmfPath + "': layout '" + f.name +
+                                  "' has " + std::to_string(f.size) + " values for n = " +
+                                  std::to_string(n));
+
+  const std::string tmpPath = xmfPath + ".tmp";
+  {
+    std::ofstream out(tmpPath, std::ios::trunc);
+    if (!out)
+      throw std::runtime_error("writeXdmfSeries: '" + xmfPath + "': creating '" + tmpPath +
+                               "' failed");
+    const std::string N = std::to_string(n);
+    const std::string vecDims = N + " " + std::to_string(d);
+    out << "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n"
+        << "<Xdmf xmlns:xi=\"http://www.w3.org/2001/XInclude\" Version=\"3.0\">\n"
+        << "  <Domain>\n"
+        << "    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (const XdmfEntry& e : entries) {
+      const std::string file = xmlEscape(e.h5File);
+      const std::string name = xmlEscape(fs::path(e.h5File).stem().string());
+      auto dataItem = [&](const XdmfField& f) {
+        out << "<DataItem Dimensions=\"" << (f.vector ? vecDims : N) << "\" NumberType=\""
+            << f.numberType << "\" Precision=\"" << f.precision << "\" Format=\"HDF\">" << file
+            << ":/" << f.name << "</DataItem>\n";
+      };
+      out << "      <Grid Name=\"" << name << "\" GridType=\"Uniform\">\n"
+          << "        <Time Value=\"" << exactDouble(e.time) << "\"/>\n"
+          << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << N
+          << "\" NodesPerElement=\"1\"/>\n"
+          << "        <Geometry GeometryType=\"" << (d == 2 ? "XY" : "XYZ") << "\">\n"
+          << "          ";
+      dataItem(fields[0]);
+      out << "        </Geometry>\n";
+      for (const XdmfField& f : fields) {
+        if (f.size == 0 || f.name == fields[0].name) continue;
+        out << "        <Attribute Name=\"" << f.name << "\" AttributeType=\""
+            << (f.vector ? "Vector" : "Scalar") << "\" Center=\"Node\">\n"
+            << "          ";
+        dataItem(f);
+        out << "        </Attribute>\n";
+      }
+      out << "      </Grid>\n";
+    }
+    out << "    </Grid>\n"
+        << "  </Domain>\n"
+        << "</Xdmf>\n";
+    out.close();
+    if (!out) {
+      std::error_code ignored;
+      fs::remove(tmpPath, ignored);
+      throw std::runtime_error("writeXdmfSeries: '" + xmfPath + "': writing '" + tmpPath +
+                               "' failed");
+    }
+  }
+  commit("writeXdmfSeries", tmpPath, xmfPath);
+}
+
+}  // namespace plunge

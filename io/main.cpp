@@ -1,0 +1,108 @@
+// The plunge command line:
+//   plunge run SCENE.xml [--output DIR] [--threads N] [--set "A/B/Name=VALUE"]...
+//   plunge check FILE.xml [--set ...]    validate and print the resolved list with its docs
+//   plunge --help                        usage and the complete input reference
+#include "io/ParameterTools.hpp"
+#include "io/Run.hpp"
+#include "io/Scene.hpp"
+
+#include <Tpetra_Core.hpp>
+
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+const char* kUsage = R"(usage:
+  plunge run SCENE.xml [--output DIR] [--threads N] [--set "Sublist/Parameter=VALUE"]...
+  plunge check FILE.xml [--set "Sublist/Parameter=VALUE"]...
+  plunge --help
+
+run    simulates the scene; writes diagnostics.csv, particles_NNNNNN.h5 snapshots and
+       particles.xmf (ParaView) to DIR (default: the scene's Output/Directory).
+check  validates a scene, or a reusable sublist such as parameter-lists/*.xml, and prints
+       it fully resolved: defaults filled in, each parameter with its doc string.
+--set  overrides one parameter, validated exactly like the file (repeatable), e.g.
+       --set "Geometry/Particle Spacing=0.01" --set "Linear Solver/Include=gmres-riluk.xml"
+)";
+
+struct Args {
+  std::string command, file, output;
+  int threads = 0;
+  std::vector<std::string> overrides;
+};
+
+Args parse(int argc, char** argv) {
+  Args a;
+  std::vector<std::string> rest(argv + 1, argv + argc);
+  for (std::size_t i = 0; i < rest.size(); ++i) {
+    const std::string& s = rest[i];
+    auto value = [&](const char* flag) {
+      if (i + 1 >= rest.size()) throw plunge::InputError(std::string(flag) + " needs a value");
+      return rest[++i];
+    };
+    if (s == "--help" || s == "-h") a.command = "help";
+    else if (s == "--output") a.output = value("--output");
+    else if (s == "--threads") {
+      const std::string v = value("--threads");
+      char* end = nullptr;
+      a.threads = static_cast<int>(std::strtol(v.c_str(), &end, 10));
+      if (*end != '\0' || a.threads < 1) throw plunge::InputError("--threads needs a positive integer, got '" + v + "'");
+    } else if (s == "--set") a.overrides.push_back(value("--set"));
+    else if (s.rfind("--", 0) == 0) throw plunge::InputError("unknown option '" + s + "'");
+    else if (a.command.empty()) a.command = s;
+    else if (a.file.empty()) a.file = s;
+    else throw plunge::InputError("unexpected argument '" + s + "'");
+  }
+  return a;
+}
+
+// A file whose root list is named like a scene sublist ("Linear Solver", ...) is a preset.
+bool isSublistFile(const std::string& path) {
+  const auto list = plunge::readParameterFile(path, {plunge::parameterListsDirectory()});
+  return plunge::sceneValidParameters()->isSublist(list->name());
+}
+
+int check(const Args& a) {
+  if (isSublistFile(a.file)) {
+    const auto list = plunge::loadSublistFile(a.file, a.overrides);
+    std::cout << a.file << ": valid '" << list->name() << "' sublist\n" << list->name() << ":\n";
+    plunge::printWithDocs(*list, std::cout, 2);
+    return 0;
+  }
+  const auto scene = plunge::loadScene(a.file, a.overrides);
+  std::cout << a.file << ": valid " << scene.dimension << "D scene\n";
+  plunge::printWithDocs(*scene.params, std::cout);
+  return 0;
+}
+
+int dispatch(const Args& a) {
+  if (a.command.empty() || a.command == "help") {
+    std::cout << kUsage << "\nInput reference (every parameter of a scene, with its default):\n\n";
+    plunge::printWithDocs(*plunge::sceneValidParameters(), std::cout);
+    std::cout << "\nEach sublist of Geometry/Blocks:\n";
+    plunge::printWithDocs(*plunge::blockValidParameters(2), std::cout, 2);
+    return a.command.empty() ? 2 : 0;
+  }
+  if (a.command != "run" && a.command != "check")
+    throw plunge::InputError("unknown command '" + a.command + "' (run, check or --help)");
+  if (a.file.empty()) throw plunge::InputError("plunge " + a.command + " needs an XML file");
+  if (a.command == "check") return check(a);
+  return plunge::runScene(plunge::loadScene(a.file, a.overrides), {a.output, a.threads});
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Tpetra::ScopeGuard scope(&argc, &argv);
+  try {
+    return dispatch(parse(argc, argv));
+  } catch (const plunge::InputError& e) {
+    std::cerr << "plunge: " << e.what() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "plunge: error: " << e.what() << "\n";
+  }
+  return 1;
+}

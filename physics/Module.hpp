@@ -1,0 +1,73 @@
+// A physics module: one named part of the projection step, composed at run time from the
+// scene's "Physics/Modules" list. A module declares the stage it belongs to; the step calls
+// only the modules the scene named, so a module that is not named is never constructed and
+// costs nothing (no viscous loop without "Viscosity", no correction pass without "Free Surface").
+#pragma once
+
+#include "physics/FreeSurface.hpp"
+#include "physics/Neighbourhood.hpp"
+
+#include <Teuchos_ParameterList.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace plunge {
+
+// Where a module acts in Algorithm 1 (Nair & Tomar 2016, after Lee et al. 2008).
+enum class Stage {
+  Predictor,         // u* = u^n + dt/rho (div(2 mu D) + f_B): adds to ctx.ps.v
+  PressureCondition, // classifies PPE rows (free surface); called by the projection
+  Projection,        // solves the PPE and corrects u^{n+1} = u* - dt grad p / rho
+  PostStep,          // after r^{n+1}: shifting, boundary checks
+};
+
+struct StepTimings {
+  double neighbours = 0, assembly = 0, precond = 0, solve = 0, other = 0;
+};
+
+// Everything a module sees during one step.
+template <int Dim>
+struct StepContext {
+  ParticleSet<Dim>& ps;
+  const Domain<Dim>& domain;
+  const Kernel<Dim>& kernel;
+  const NeighbourList& list;
+  VectorView<Dim> x0, v0;  // r^n and u^n (ps.x holds r*, ps.v holds u* during the predictor)
+  double dx = 0, rho0 = 0, mu = 0;
+  Vec<Dim> gravity{};
+  double time = 0, dt = 0;
+  long long step = 0;
+  StepTimings timings;
+  int ppeIterations = 0;
+  double ppeResidual = 0;
+
+  Neighbourhood<Dim> nb() const { return {ps, list, kernel, domain}; }
+};
+
+template <int Dim>
+class Module {
+ public:
+  virtual ~Module() = default;
+  virtual std::string name() const = 0;
+  virtual Stage stage() const = 0;
+  virtual void apply(StepContext<Dim>& ctx) = 0;
+  // Stage::PressureCondition only: marks rows Corrected/Dirichlet.
+  virtual void classifyRows(const StepContext<Dim>& ctx, std::vector<SurfaceRow>& rows) const {}
+  // Stage::PressureCondition only: the full-support diagonal value K of corrected rows.
+  virtual double fullSupportK() const { return 0.0; }
+  // Stage::PressureCondition only: whether the condition fixes the pressure level (Dirichlet).
+  virtual bool fixesPressureLevel() const { return false; }
+  // Particles whose pressure gradient uses the surface form (PressureCondition only).
+  virtual void surfaceMask(const std::vector<SurfaceRow>& rows, std::vector<unsigned char>& mask) const {}
+};
+
+// Everything a module's constructor may read: the validated scene and the set-up numbers.
+struct ModuleSetup {
+  const Teuchos::ParameterList& scene;
+  double dx;
+  double h;
+};
+
+}  // namespace plunge

@@ -1,0 +1,299 @@
+#include "physics/Simulation.hpp"
+
+#include "core/Geometry.hpp"
+#include "physics/ModuleRegistry.hpp"
+#include "physics/modules/Modules.hpp"
+
+#include <Teuchos_Array.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace plunge {
+
+using Teuchos::Array;
+using Teuchos::ParameterList;
+
+namespace {
+template <int Dim>
+Vec<Dim> vecOf(const ParameterList& list, const std::string& name) {
+  const auto& a = list.get<Array<double>>(name);
+  Vec<Dim> v;
+  for (int d = 0; d < Dim; ++d) v[d] = a[d];
+  return v;
+}
+
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+template <int Dim>
+bool isFluid(const ParticleSet<Dim>& ps, std::size_t a) {
+  return ps.kind(a) == static_cast<int>(ParticleKind::Fluid);
+}
+}  // namespace
+
+template <int Dim>
+ParticleSet<Dim> buildSceneParticles(const ParameterList& scene) {
+  const double dx = scene.sublist("Geometry").get<double>("Particle Spacing");
+  const double rho = scene.sublist("Fluid").get<double>("Density");
+  const auto& blocks = scene.sublist("Geometry").sublist("Blocks");
+  ParticleBuilder<Dim> builder;
+  // Initial velocity per block: u = U + rate * (x - centre), applied after building.
+  struct Motion { std::size_t begin, end; Vec<Dim> u, rate, centre; };
+  std::vector<Motion> motions;
+  for (auto it = blocks.begin(); it != blocks.end(); ++it) {
+    const std::string name = blocks.name(it);
+    const auto& b = blocks.sublist(name);
+    const bool box = b.get<std::string>("Shape") == "Box";
+    const Vec<Dim> lo = vecOf<Dim>(b, "Lower Corner"), hi = vecOf<Dim>(b, "Upper Corner");
+    try {
+      if (b.get<std::string>("Kind") == "Wall") {
+        if (!box) throw std::invalid_argument("wall blocks must have Shape = Box");
+        builder.add(wallLayers<Dim>(lo, hi, dx, b.get<int>("Layers"),
+                                    parseWalledFaces<Dim>(b.get<std::string>("Walled Faces"))),
+                    ParticleKind::Wall, rho, dx);
+        continue;
+      }
+      Motion m;
+      m.begin = builder.size();
+      Vec<Dim> centre = vecOf<Dim>(b, "Centre");
+      if (box) {
+        builder.add(fillBox<Dim>(lo, hi, dx), ParticleKind::Fluid, rho, dx);
+        for (int d = 0; d < Dim; ++d) centre[d] = 0.5 * (lo[d] + hi[d]);
+      } else {
+        builder.add(fillEllipsoid<Dim>(centre, vecOf<Dim>(b, "Semi-Axes"), dx), ParticleKind::Fluid, rho, dx);
+      }
+      m.end = builder.size();
+      m.u = vecOf<Dim>(b, "Initial Velocity");
+      m.rate = vecOf<Dim>(b, "Initial Strain Rate");
+      m.centre = centre;
+      motions.push_back(m);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("Geometry/Blocks/" + name + ": " + e.what());
+    }
+  }
+  ParticleSet<Dim> ps = builder.build();
+  for (const auto& m : motions)
+    for (std::size_t a = m.begin; a < m.end; ++a)
+      for (int d = 0; d < Dim; ++d) ps.v(a, d) = m.u[d] + m.rate[d] * (ps.x(a, d) - m.centre[d]);
+  return ps;
+}
+
+template <int Dim>
+Simulation<Dim>::Simulation(const ParameterList& scene) : scene_(scene) {
+  const auto& dom = scene.sublist("Domain");
+  domain_.lo = vecOf<Dim>(dom, "Lower Corner");
+  domain_.hi = vecOf<Dim>(dom, "Upper Corner");
+  {
+    std::stringstream ss(dom.get<std::string>("Periodic"));
+    std::string axis;
+    while (ss >> axis) {
+      const auto d = std::string("xyz").find(axis);
+      if (axis.size() != 1 || d == std::string::npos || int(d) >= Dim)
+        throw std::invalid_argument("Domain/Periodic: unknown axis '" + axis + "'");
+      domain_.periodic[d] = true;
+    }
+  }
+  dx_ = scene.sublist("Geometry").get<double>("Particle Spacing");
+  rho0_ = scene.sublist("Fluid").get<double>("Density");
+  mu_ = scene.sublist("Fluid").get<double>("Viscosity");
+  gravity_ = vecOf<Dim>(scene.sublist("Fluid"), "Gravity");
+  const auto& ts = scene.sublist("Time Stepping");
+  endTime_ = ts.get<double>("End Time");
+  maxSteps_ = ts.get<int>("Maximum Steps");
+
+  const auto& k = scene.sublist("Kernel");
+  const double h = k.get<double>("Smoothing Length Factor") * dx_;
+  kernel_ = std::make_unique<Kernel<Dim>>(kernelTypeFromName(k.get<std::string>("Type")), h);
+  search_ = std::make_unique<NeighbourSearch<Dim>>(domain_, kernel_->supportRadius());
+  ps_ = buildSceneParticles<Dim>(scene);
+  if (ps_.count(ParticleKind::Fluid) == 0) throw std::invalid_argument("the scene has no fluid particles");
+  try {
+    search_->build(ps_, list_);  // fails now, not at step 1, if the scene puts particles outside
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(std::string("initial particles: ") + e.what() +
+                                " (enlarge Domain or move the block)");
+  }
+  x0_ = VectorView<Dim>("x0", ps_.size());
+  v0_ = VectorView<Dim>("v0", ps_.size());
+
+  // Compose the modules the scene names, in step order; only those are constructed.
+  const ModuleSetup setup{scene, dx_, h};
+  auto& registry = ModuleRegistry<Dim>::instance();
+  std::vector<std::string> names = splitModuleList(scene.sublist("Physics").get<std::string>("Modules"));
+  std::vector<const Module<Dim>*> conditions;
+  bool projection = false;
+  for (const auto& n : names) {
+    if (n == "Pressure Projection") { projection = true; continue; }
+    modules_.push_back(registry.create(n, setup));
+    if (modules_.back()->stage() == Stage::PressureCondition) conditions.push_back(modules_.back().get());
+  }
+  if (projection) modules_.push_back(std::make_unique<PressureProjection<Dim>>(setup, conditions));
+  std::stable_sort(modules_.begin(), modules_.end(),
+                   [](const auto& a, const auto& b) { return a->stage() < b->stage(); });
+}
+
+template <int Dim>
+Simulation<Dim>::~Simulation() = default;
+
+template <int Dim>
+std::vector<std::string> Simulation<Dim>::composedModules() const {
+  std::vector<std::string> n;
+  for (const auto& m : modules_) n.push_back(m->name());
+  return n;
+}
+
+template <int Dim>
+std::string Simulation<Dim>::solverDescription() const {
+  for (const auto& m : modules_)
+    if (auto p = dynamic_cast<const PressureProjection<Dim>*>(m.get())) return p->solverDescription();
+  return "none";
+}
+
+template <int Dim>
+bool Simulation<Dim>::finished() const {
+  return time_ >= endTime_ * (1.0 - 1e-12) || (maxSteps_ > 0 && step_ >= maxSteps_);
+}
+
+template <int Dim>
+double Simulation<Dim>::chooseTimeStep() const {
+  const auto& ts = scene_.sublist("Time Stepping");
+  double dt = ts.get<double>("Time Step");
+  if (ts.get<std::string>("Mode") == "Adaptive") {
+    const double h = kernel_->h();
+    double umax2 = 0.0;
+    for (std::size_t a = 0; a < ps_.nOwned; ++a) {
+      double u2 = 0.0;
+      for (int d = 0; d < Dim; ++d) u2 += ps_.v(a, d) * ps_.v(a, d);
+      umax2 = std::max(umax2, u2);
+    }
+    dt = ts.get<double>("Maximum Time Step");
+    if (umax2 > 0.0) dt = std::min(dt, ts.get<double>("CFL Factor") * h / std::sqrt(umax2));
+    if (mu_ > 0.0) dt = std::min(dt, ts.get<double>("Viscous Factor") * h * h * rho0_ / mu_);
+    const double g = std::sqrt(dot<Dim>(gravity_, gravity_));
+    if (g > 0.0) dt = std::min(dt, ts.get<double>("Force Factor") * std::sqrt(h / g));
+  }
+  // Land exactly on the end time.
+  const double left = endTime_ - time_;
+  if (left > 0.0 && dt > left * (1.0 - 1e-9)) dt = left;
+  return dt;
+}
+
+template <int Dim>
+void Simulation<Dim>::wrapPeriodic() {
+  for (int d = 0; d < Dim; ++d) {
+    if (!domain_.periodic[d]) continue;
+    const double lo = domain_.lo[d], L = domain_.length(d);
+    for (std::size_t a = 0; a < ps_.nOwned; ++a) {
+      double& x = ps_.x(a, d);
+      if (x < lo || x >= lo + L) x -= L * std::floor((x - lo) / L);
+    }
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::checkFinite() const {
+  for (std::size_t a = 0; a < ps_.nOwned; ++a) {
+    bool ok = std::isfinite(ps_.p(a));
+    for (int d = 0; d < Dim; ++d) ok = ok && std::isfinite(ps_.x(a, d)) && std::isfinite(ps_.v(a, d));
+    if (!ok) {
+      std::ostringstream msg;
+      msg << "particle " << a << " (global id " << ps_.gid(a) << ", " << toString(ps_.kindOf(a))
+          << ") has a non-finite position, velocity or pressure";
+      throw std::runtime_error(msg.str());
+    }
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::step() {
+  const std::size_t n = ps_.nOwned;
+  Kokkos::deep_copy(x0_, ps_.x);
+  Kokkos::deep_copy(v0_, ps_.v);
+  const double dt = chooseTimeStep();
+  StepContext<Dim> ctx{ps_, domain_, *kernel_, list_, x0_, v0_};
+  ctx.dx = dx_;
+  ctx.rho0 = rho0_;
+  ctx.mu = mu_;
+  ctx.gravity = gravity_;
+  ctx.time = time_;
+  ctx.dt = dt;
+  ctx.step = step_;
+  try {
+    auto t0 = std::chrono::steady_clock::now();
+    // r* = r^n + dt u^n (fluid; walls are fixed).
+    for (std::size_t a = 0; a < n; ++a)
+      if (isFluid(ps_, a))
+        for (int d = 0; d < Dim; ++d) ps_.x(a, d) = x0_(a, d) + dt * v0_(a, d);
+    wrapPeriodic();
+    ctx.timings.other += since(t0);
+
+    t0 = std::chrono::steady_clock::now();
+    search_->build(ps_, list_);
+    ctx.timings.neighbours += since(t0);
+
+    for (auto& m : modules_)
+      if (m->stage() == Stage::Predictor || m->stage() == Stage::Projection) m->apply(ctx);
+
+    // r^{n+1} = r^n + dt/2 (u^n + u^{n+1}).
+    t0 = std::chrono::steady_clock::now();
+    for (std::size_t a = 0; a < n; ++a)
+      if (isFluid(ps_, a))
+        for (int d = 0; d < Dim; ++d) ps_.x(a, d) = x0_(a, d) + 0.5 * dt * (v0_(a, d) + ps_.v(a, d));
+    wrapPeriodic();
+    for (auto& m : modules_)
+      if (m->stage() == Stage::PostStep) m->apply(ctx);
+    wrapPeriodic();
+    checkFinite();
+    for (std::size_t a = 0; a < n; ++a)
+      if (!domain_.contains(&ps_.x(a, 0))) search_->build(ps_, list_);  // throws, naming it
+    ctx.timings.other += since(t0);
+  } catch (const std::exception& e) {
+    Kokkos::deep_copy(ps_.x, x0_);
+    Kokkos::deep_copy(ps_.v, v0_);
+    std::ostringstream msg;
+    msg << "step " << step_ + 1 << " (t = " << time_ << " s -> " << time_ + dt << " s): " << e.what();
+    throw std::runtime_error(msg.str());
+  }
+  time_ += dt;
+  ++step_;
+  lastDt_ = dt;
+  lastTimings_ = ctx.timings;
+  lastIterations_ = ctx.ppeIterations;
+  lastResidual_ = ctx.ppeResidual;
+}
+
+template <int Dim>
+StepDiagnostics Simulation<Dim>::diagnostics() const {
+  StepDiagnostics d;
+  d.step = step_;
+  d.time = time_;
+  d.dt = lastDt_;
+  d.ppeIterations = lastIterations_;
+  d.ppeResidual = lastResidual_;
+  d.timings = lastTimings_;
+  for (std::size_t a = 0; a < ps_.nOwned; ++a) {
+    double u2 = 0.0, gx = 0.0;
+    for (int k = 0; k < Dim; ++k) {
+      u2 += ps_.v(a, k) * ps_.v(a, k);
+      gx += gravity_[k] * ps_.x(a, k);
+    }
+    d.maxSpeed = std::max(d.maxSpeed, std::sqrt(u2));
+    if (!isFluid(ps_, a)) continue;
+    d.fluidKE += 0.5 * ps_.mass(a) * u2;
+    d.fluidPE -= ps_.mass(a) * gx;
+    d.volume += ps_.volume(a);
+  }
+  return d;
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
+template ParticleSet<2> buildSceneParticles<2>(const ParameterList&);
+template ParticleSet<3> buildSceneParticles<3>(const ParameterList&);
+
+}  // namespace plunge

@@ -1,0 +1,84 @@
+// One ISPH simulation: the particles of a scene and the step of Algorithm 1 (Nair & Tomar 2016,
+// the predictor-corrector of Lee et al. 2008):
+//   r* = r^n + dt u^n
+//   u* = u^n + dt/rho (div(2 mu D) + f_B)          Predictor modules
+//   div(grad p / rho) = div u* / dt                Projection (with PressureCondition modules)
+//   u^{n+1} = u* - dt grad p / rho
+//   r^{n+1} = r^n + dt/2 (u^n + u^{n+1})
+//   shifting, wall checks                          PostStep modules
+#pragma once
+
+#include "core/NeighbourSearch.hpp"
+#include "physics/Module.hpp"
+
+#include <Teuchos_ParameterList.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace plunge {
+
+struct StepDiagnostics {
+  long long step = 0;
+  double time = 0, dt = 0;
+  int ppeIterations = 0;
+  double ppeResidual = 0, maxSpeed = 0, fluidKE = 0, fluidPE = 0, volume = 0;
+  StepTimings timings;
+};
+
+template <int Dim>
+class Simulation {
+ public:
+  // `scene`: a validated scene (loadScene). Builds the particles and composes the modules.
+  explicit Simulation(const Teuchos::ParameterList& scene);
+  ~Simulation();
+
+  // Advances one step. On failure (NaN, particle out of the domain, solver failure, wall
+  // crossing) throws std::runtime_error naming the step, the time and the first offending
+  // particle, and leaves the particles at the last good state (the start of the step).
+  void step();
+
+  double time() const { return time_; }
+  long long stepCount() const { return step_; }
+  double endTime() const { return endTime_; }
+  bool finished() const;
+  void setClock(double time, long long step) { time_ = time; step_ = step; }
+
+  ParticleSet<Dim>& particles() { return ps_; }
+  const ParticleSet<Dim>& particles() const { return ps_; }
+  const Domain<Dim>& domain() const { return domain_; }
+  double spacing() const { return dx_; }
+
+  std::vector<std::string> composedModules() const;
+  std::string solverDescription() const;
+  // Diagnostics of the current state and the last step's solver numbers and timings.
+  StepDiagnostics diagnostics() const;
+
+ private:
+  double chooseTimeStep() const;
+  void wrapPeriodic();
+  void checkFinite() const;
+
+  const Teuchos::ParameterList scene_;
+  ParticleSet<Dim> ps_;
+  Domain<Dim> domain_;
+  std::unique_ptr<Kernel<Dim>> kernel_;
+  std::unique_ptr<NeighbourSearch<Dim>> search_;
+  NeighbourList list_;
+  VectorView<Dim> x0_, v0_;
+  double dx_, rho0_, mu_;
+  Vec<Dim> gravity_{};
+  double time_ = 0.0, endTime_, lastDt_ = 0.0;
+  long long step_ = 0, maxSteps_;
+  std::vector<std::unique_ptr<Module<Dim>>> modules_;  // in step order
+  StepTimings lastTimings_;
+  int lastIterations_ = 0;
+  double lastResidual_ = 0.0;
+};
+
+// Builds the particles of the scene's Geometry/Blocks (exposed for tests and tools).
+template <int Dim>
+ParticleSet<Dim> buildSceneParticles(const Teuchos::ParameterList& scene);
+
+}  // namespace plunge

@@ -1,0 +1,32 @@
+// Body force predictor: u* += dt f_B on fluid particles, f_B = gravity, optionally ramped in
+// over "Ramp Time" as (1 - cos(pi t / T)) / 2 to avoid the start-up pressure transient.
+#include "physics/modules/Modules.hpp"
+
+#include <cmath>
+
+namespace plunge {
+
+template <int Dim>
+BodyForce<Dim>::BodyForce(const ModuleSetup& s)
+    : rampTime_(s.scene.sublist("Physics").sublist("Body Force").get<double>("Ramp Time")) {}
+
+template <int Dim>
+double BodyForce<Dim>::rampFactor(double t) const {
+  if (rampTime_ <= 0.0 || t >= rampTime_) return 1.0;
+  return 0.5 * (1.0 - std::cos(M_PI * t / rampTime_));
+}
+
+template <int Dim>
+void BodyForce<Dim>::apply(StepContext<Dim>& ctx) {
+  const double f = rampFactor(ctx.time + ctx.dt) * ctx.dt;
+  auto& ps = ctx.ps;
+#pragma omp parallel for schedule(static)
+  for (std::size_t a = 0; a < ps.nOwned; ++a)
+    if (ps.kind(a) == static_cast<int>(ParticleKind::Fluid))
+      for (int d = 0; d < Dim; ++d) ps.v(a, d) += f * ctx.gravity[d];
+}
+
+template class BodyForce<2>;
+template class BodyForce<3>;
+
+}  // namespace plunge

@@ -1,0 +1,119 @@
+// The built-in physics modules. Each is a few dozen lines in its own file; the parameters each
+// reads are declared in moduleValidParameters() (ModuleRegistry.cpp).
+#pragma once
+
+#include "core/Geometry.hpp"
+#include "physics/Module.hpp"
+#include "physics/Operators.hpp"
+#include "physics/PressureSystem.hpp"
+#include "solvers/PressureSolver.hpp"
+
+namespace plunge {
+
+// "Body Force": u* += dt g (ramped). Reads Fluid/Gravity, Physics/Body Force/Ramp Time.
+template <int Dim>
+class BodyForce : public Module<Dim> {
+ public:
+  explicit BodyForce(const ModuleSetup& s);
+  std::string name() const override { return "Body Force"; }
+  Stage stage() const override { return Stage::Predictor; }
+  void apply(StepContext<Dim>& ctx) override;
+  double rampFactor(double t) const;
+
+ private:
+  double rampTime_;
+};
+
+// "Viscosity": Morris (1997) viscous term. Reads Fluid/Viscosity.
+template <int Dim>
+class Viscosity : public Module<Dim> {
+ public:
+  explicit Viscosity(const ModuleSetup&) {}
+  std::string name() const override { return "Viscosity"; }
+  Stage stage() const override { return Stage::Predictor; }
+  void apply(StepContext<Dim>& ctx) override;
+};
+
+// "Free Surface": Nair-Tomar or a detection criterion. Reads the "Free Surface" sublist.
+template <int Dim>
+class FreeSurfaceModule : public Module<Dim> {
+ public:
+  explicit FreeSurfaceModule(const ModuleSetup& s);
+  std::string name() const override { return "Free Surface"; }
+  Stage stage() const override { return Stage::PressureCondition; }
+  void apply(StepContext<Dim>&) override {}
+  void classifyRows(const StepContext<Dim>& ctx, std::vector<SurfaceRow>& rows) const override;
+  double fullSupportK() const override { return condition_.fullSupportK(); }
+  bool fixesPressureLevel() const override { return condition_.settings().method != FreeSurfaceMethod::None; }
+  void surfaceMask(const std::vector<SurfaceRow>& rows, std::vector<unsigned char>& mask) const override;
+
+ private:
+  FreeSurfaceCondition<Dim> condition_;
+};
+
+// "Pressure Projection": PPE + velocity correction. Reads "Pressure" and "Linear Solver".
+template <int Dim>
+class PressureProjection : public Module<Dim> {
+ public:
+  PressureProjection(const ModuleSetup& s, std::vector<const Module<Dim>*> conditions);
+  std::string name() const override { return "Pressure Projection"; }
+  Stage stage() const override { return Stage::Projection; }
+  void apply(StepContext<Dim>& ctx) override;
+  std::string solverDescription() const;
+
+ private:
+  std::vector<const Module<Dim>*> conditions_;
+  PressureSolver solver_;
+  double etaOverH_;
+  DivergenceForm divergence_;
+  GradientForm bulkGradient_, surfaceGradient_;
+  enum class WallDivergence { NonConservative, Zero, SameAsFluid } wallDivergence_;
+  bool clampWallSuction_ = true;
+  bool needsL_ = false;
+  TensorView<Dim> L_;
+  ScalarView div_, wallDiv_;
+  VectorView<Dim> gradP_;
+  std::vector<SurfaceRow> rows_;
+  std::vector<unsigned char> mask_;
+  PressureSystem system_;
+};
+
+// "Walls": checks that no fluid particle crosses a wall block. Reads Geometry/Blocks (Kind = Wall).
+template <int Dim>
+class Walls : public Module<Dim> {
+ public:
+  explicit Walls(const ModuleSetup& s);
+  std::string name() const override { return "Walls"; }
+  Stage stage() const override { return Stage::PostStep; }
+  void apply(StepContext<Dim>& ctx) override;
+
+ private:
+  struct WallBox {
+    std::string name;
+    Vec<Dim> lo, hi;
+    BoxFaces<Dim> faces;
+  };
+  std::vector<WallBox> boxes_;
+  double dx_;
+};
+
+// "Shifting": Lind et al. (2012) particle shifting. Reads Physics/Shifting.
+template <int Dim>
+class Shifting : public Module<Dim> {
+ public:
+  explicit Shifting(const ModuleSetup& s);
+  std::string name() const override { return "Shifting"; }
+  Stage stage() const override { return Stage::PostStep; }
+  void apply(StepContext<Dim>& ctx) override;
+
+ private:
+  double dx_, A_, surfaceThreshold_, maxShift_;
+  VectorView<Dim> shift_;
+};
+
+// "left right bottom" -> walled faces (2D: left/right = x-/x+, bottom/top = y-/y+;
+// 3D: front/back = y-/y+, bottom/top = z-/z+). Throws std::invalid_argument on unknown words.
+template <int Dim>
+BoxFaces<Dim> parseWalledFaces(const std::string& text);
+
+}  // namespace plunge

@@ -1,0 +1,117 @@
+// Pressure projection (Cummins & Rudman 1999): solve div(grad p / rho) = div u* / dt on all
+// particles (fluid, walls, bodies), then u^{n+1} = u* - dt grad p / rho on fluid particles.
+// The PPE graph and preconditioner structure are reused while the neighbour lists keep their
+// structure (PressureSolver).
+#include "physics/modules/Modules.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+namespace plunge {
+
+namespace {
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+template <int Dim>
+PressureProjection<Dim>::PressureProjection(const ModuleSetup& s,
+                                            std::vector<const Module<Dim>*> conditions)
+    : conditions_(std::move(conditions)),
+      solver_(s.scene.sublist("Linear Solver")),
+      etaOverH_(s.scene.sublist("Pressure").get<double>("Laplacian Eta")) {
+  const auto& p = s.scene.sublist("Pressure");
+  divergence_ = divergenceFormFromName(p.get<std::string>("Divergence Form"));
+  bulkGradient_ = gradientFormFromName(p.get<std::string>("Gradient Form"));
+  surfaceGradient_ = gradientFormFromName(p.get<std::string>("Surface Gradient Form"));
+  const std::string wd = p.get<std::string>("Wall Divergence");
+  wallDivergence_ = wd == "Zero" ? WallDivergence::Zero
+                    : wd == "Non-Conservative" ? WallDivergence::NonConservative
+                                               : WallDivergence::SameAsFluid;
+  clampWallSuction_ = p.get<bool>("Clamp Wall Suction");
+  needsL_ = divergence_ == DivergenceForm::Corrected || bulkGradient_ == GradientForm::Corrected ||
+            surfaceGradient_ == GradientForm::Corrected;
+}
+
+template <int Dim>
+std::string PressureProjection<Dim>::solverDescription() const {
+  return solver_.description();
+}
+
+template <int Dim>
+void PressureProjection<Dim>::apply(StepContext<Dim>& ctx) {
+  auto& ps = ctx.ps;
+  const auto nb = ctx.nb();
+  const std::size_t n = ps.nOwned;
+  auto t0 = std::chrono::steady_clock::now();
+
+  // Right-hand side: div u* / dt.
+  if (needsL_) {
+    if (L_.extent(0) != n) L_ = TensorView<Dim>("renormalisation", n);
+    renormalisation<Dim>(nb, L_);
+  }
+  if (div_.extent(0) != n) div_ = ScalarView("div u*", n);
+  divergence<Dim>(nb, ps.v, divergence_, L_, div_);
+  // Wall rows: the one-sided support of the outer wall layers makes the renormalised divergence
+  // meaningless there, so walls take the plain form (or none: zero velocity inside the wall).
+  if (wallDivergence_ != WallDivergence::SameAsFluid) {
+    if (wallDiv_.extent(0) != n) wallDiv_ = ScalarView("wall div", n);
+    if (wallDivergence_ == WallDivergence::NonConservative)
+      divergence<Dim>(nb, ps.v, DivergenceForm::NonConservative, L_, wallDiv_);
+    for (std::size_t a = 0; a < n; ++a)
+      if (ps.kind(a) == static_cast<int>(ParticleKind::Wall))
+        div_(a) = wallDivergence_ == WallDivergence::Zero ? 0.0 : wallDiv_(a);
+  }
+
+  // Rows: interior unless a pressure condition (free surface) says otherwise.
+  rows_.assign(n, SurfaceRow::Interior);
+  double K = 0.0;
+  bool levelFixed = false;
+  mask_.clear();
+  for (const Module<Dim>* c : conditions_) {
+    c->classifyRows(ctx, rows_);
+    c->surfaceMask(rows_, mask_);
+    K = c->fullSupportK();
+    levelFixed = levelFixed || c->fixesPressureLevel();
+  }
+  // Without a free surface (closed or periodic boxes) the PPE fixes p only up to a constant:
+  // pin the first fluid particle to p = 0.
+  if (!levelFixed)
+    for (std::size_t a = 0; a < n; ++a)
+      if (ps.kind(a) == static_cast<int>(ParticleKind::Fluid)) {
+        rows_[a] = SurfaceRow::Dirichlet;
+        break;
+      }
+
+  buildPressureGraph(ctx.list, system_);
+  assemblePressureMatrix<Dim>(nb, rows_, K, system_, etaOverH_);
+  setPressureRhs(div_, ctx.dt, rows_, system_);
+  ctx.timings.assembly += since(t0);
+
+  const SolveReport report = solver_.solve(system_, ps.gid, ps.p);
+  ctx.timings.precond += report.tPrecond;
+  ctx.timings.solve += report.tSolve;
+  ctx.ppeIterations = report.iterations;
+  ctx.ppeResidual = report.relativeResidual;
+
+  // Correction: u^{n+1} = u* - dt grad p / rho (fluid only: walls stay at rest).
+  t0 = std::chrono::steady_clock::now();
+  if (gradP_.extent(0) != n) gradP_ = VectorView<Dim>("grad p", n);
+  // A wall cannot pull the fluid: negative wall pressure (the fluid leaving the wall) is clipped.
+  if (clampWallSuction_)
+    for (std::size_t a = 0; a < n; ++a)
+      if (ps.kind(a) == static_cast<int>(ParticleKind::Wall)) ps.p(a) = std::max(0.0, ps.p(a));
+  gradient<Dim>(nb, ps.p, bulkGradient_, surfaceGradient_, mask_, L_, gradP_);
+  const double dt = ctx.dt;
+#pragma omp parallel for schedule(static)
+  for (std::size_t a = 0; a < n; ++a)
+    if (ps.kind(a) == static_cast<int>(ParticleKind::Fluid))
+      for (int d = 0; d < Dim; ++d) ps.v(a, d) -= dt * gradP_(a, d) / ps.rho(a);
+  ctx.timings.other += since(t0);
+}
+
+template class PressureProjection<2>;
+template class PressureProjection<3>;
+
+}  // namespace plunge

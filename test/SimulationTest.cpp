@@ -1,0 +1,89 @@
+// The step composes only the modules a scene names; a module not named is never constructed.
+#include "io/Scene.hpp"
+#include "physics/ModuleRegistry.hpp"
+#include "physics/Simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+using namespace plunge;
+
+namespace {
+std::string example(const std::string& name) {
+  return std::string(PLUNGE_SOURCE_DIR) + "/examples/" + name + "/scene.xml";
+}
+bool contains(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+}  // namespace
+
+TEST(Simulation, OnlyNamedModulesAreConstructedAndRun) {
+  auto& registry = ModuleRegistry<2>::instance();
+  const int viscosityBefore = registry.constructed("Viscosity");
+  const int shiftingBefore = registry.constructed("Shifting");
+  const int bodyForceBefore = registry.constructed("Body Force");
+  auto scene = loadScene(example("hydrostatic_tank"),
+                         {"Physics/Modules=Body Force, Free Surface, Pressure Projection",
+                          "Geometry/Particle Spacing=0.025", "Time Stepping/Maximum Steps=3"});
+  Simulation<2> sim(*scene.params);
+  const auto modules = sim.composedModules();
+  EXPECT_EQ(modules.size(), 3u);
+  EXPECT_TRUE(contains(modules, "Body Force"));
+  EXPECT_FALSE(contains(modules, "Viscosity"));
+  EXPECT_FALSE(contains(modules, "Walls"));
+  while (!sim.finished()) sim.step();
+  EXPECT_EQ(sim.stepCount(), 3);
+  EXPECT_EQ(registry.constructed("Viscosity"), viscosityBefore);
+  EXPECT_EQ(registry.constructed("Shifting"), shiftingBefore);
+  EXPECT_EQ(registry.constructed("Body Force"), bodyForceBefore + 1);
+  // Predictor modules run before the projection, post-step ones after.
+  EXPECT_EQ(modules.back(), "Pressure Projection");
+}
+
+TEST(Simulation, ParticlesOutsideTheDomainAreRejectedAtSetUp) {
+  // 3 wall layers of 0.05 reach x = -0.15, beyond the domain's -0.1.
+  auto scene = loadScene(example("hydrostatic_tank"), {"Geometry/Particle Spacing=0.05"});
+  try {
+    Simulation<2> sim(*scene.params);
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("initial particles"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("outside the domain"), std::string::npos) << msg;
+  }
+}
+
+TEST(Simulation, UnknownModuleIsAClearError) {
+  try {
+    loadScene(example("hydrostatic_tank"), {"Physics/Modules=Body Force, Viscosty"});
+    FAIL() << "expected an error";
+  } catch (const std::exception& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("Physics/Modules"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("Viscosty"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("Shifting"), std::string::npos) << msg;
+  }
+}
+
+TEST(Simulation, FailedStepNamesStepAndParticleAndKeepsLastGoodState) {
+  // A fluid block outside the domain's upper half moves out under a huge initial velocity.
+  auto scene = loadScene(example("hydrostatic_tank"),
+                         {"Geometry/Particle Spacing=0.025", "Time Stepping/Mode=Fixed",
+                          "Time Stepping/Time Step=0.01", "Physics/Modules=Pressure Projection, Free Surface"});
+  scene.params->sublist("Geometry").sublist("Blocks").sublist("Water").set(
+      "Initial Velocity", Teuchos::Array<double>{std::initializer_list<double>{0.0, 50.0}});
+  Simulation<2> sim(*scene.params);
+  const double y0 = sim.particles().x(0, 1);
+  try {
+    sim.step();
+    FAIL() << "expected the step to fail";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("step 1"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("outside the domain"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("global id"), std::string::npos) << msg;
+  }
+  EXPECT_EQ(sim.stepCount(), 0);
+  EXPECT_EQ(sim.particles().x(0, 1), y0);
+}
