@@ -149,6 +149,10 @@ RCP<const ParameterList> sceneValidParameters() {
            }() + ". A module not named costs nothing.");
     ph.sublist("Body Force", false, "Module 'Body Force'")
         .set("Ramp Time", 0.0, "Gravity is ramped in over this time [s] (0: applied at once)", atLeast(0.0));
+    ph.sublist("Walls", false, "Module 'Walls'")
+        .set("No Penetration", true,
+             "Fluid particles that pass a walled face are put back on it and lose their velocity into "
+             "the wall (a kinematic safeguard where the wall pressure alone does not hold them)");
     ParameterList& sh = ph.sublist("Shifting", false, "Module 'Shifting' (Lind et al. 2012)");
     sh.set("Coefficient", 2.0, "A in D = A h |u|max dt", atLeast(0.0, 100.0));
     sh.set("Surface Threshold", 0.95,
@@ -162,6 +166,9 @@ RCP<const ParameterList> sceneValidParameters() {
            oneOf({"Fixed", "Adaptive"}));
     ts.set("Time Step", 1e-4, "Fixed time step [s]", atLeast(1e-12));
     ts.set("Maximum Time Step", 1e-3, "Adaptive: upper bound of dt [s]", atLeast(1e-12));
+    ts.set("Minimum Time Step", 1e-8,
+           "Adaptive: a step below this stops the run as unstable (naming the fastest particle) [s]",
+           atLeast(0.0));
     ts.set("CFL Factor", 0.2, "Adaptive: dt <= factor h / |u|max", atLeast(1e-6, 10.0));
     ts.set("Viscous Factor", 0.125, "Adaptive: dt <= factor h^2 / nu", atLeast(1e-6, 10.0));
     ts.set("Force Factor", 0.25, "Adaptive: dt <= factor sqrt(h / |g|)", atLeast(1e-6, 10.0));

@@ -60,6 +60,10 @@ double invert(double (&m)[Dim][Dim]) {
   }
 }
 
+// Below this determinant of the moment matrix (1 for a full support; ~0.5 half-cut, ~0.25 at a
+// corner) the particle has too few neighbours for a stable inverse: (0.2)^Dim.
+const double kMinRenormalisationDet[2] = {0.04, 0.008};
+
 // L_a applied to a kernel gradient.
 template <int Dim>
 inline Vec<Dim> applyL(const TensorView<Dim>& L, std::size_t a, const Vec<Dim>& g) {
@@ -135,7 +139,7 @@ void renormalisation(const Neighbourhood<Dim>& nb, TensorView<Dim> L) {
     for (int i = 0; i < Dim; ++i)
       for (int j = 0; j < Dim; ++j) inv[i][j] = m[i][j];
     const double det = invert<Dim>(inv);
-    const bool usable = std::abs(det) > 1e-6;
+    const bool usable = det > kMinRenormalisationDet[Dim - 2];
     for (int i = 0; i < Dim; ++i)
       for (int j = 0; j < Dim; ++j) L(a, i, j) = usable ? inv[i][j] : (i == j ? 1.0 : 0.0);
   }

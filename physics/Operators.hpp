@@ -53,7 +53,8 @@ void summationDensity(const Neighbourhood<Dim>& nb, ScalarView out);
 
 // Kernel-gradient renormalisation L_a = (sum_b V_b grad_a W_ab (x) (r_b - r_a))^-1, so that
 // sum_b V_b (f_b - f_a) L_a grad_a W_ab is exact for linear f. Falls back to the identity
-// where the moment matrix is near-singular (|det| < 1e-6, a particle with too few neighbours).
+// where the moment matrix is near-singular (det < 0.2^Dim: a particle with too few neighbours,
+// e.g. a splash droplet), where its inverse would amplify noise.
 template <int Dim>
 void renormalisation(const Neighbourhood<Dim>& nb, TensorView<Dim> L);
 

@@ -179,7 +179,21 @@ double Simulation<Dim>::chooseTimeStep() const {
   }
   // Land exactly on the end time.
   const double left = endTime_ - time_;
-  if (left > 0.0 && dt > left * (1.0 - 1e-9)) dt = left;
+  if (left > 0.0 && dt > left * (1.0 - 1e-9)) return left;
+  if (dt < ts.get<double>("Minimum Time Step")) {
+    std::size_t fastest = 0;
+    double umax2 = -1.0;
+    for (std::size_t a = 0; a < ps_.nOwned; ++a) {
+      double u2 = 0.0;
+      for (int d = 0; d < Dim; ++d) u2 += ps_.v(a, d) * ps_.v(a, d);
+      if (u2 > umax2) { umax2 = u2; fastest = a; }
+    }
+    std::ostringstream msg;
+    msg << "step " << step_ + 1 << " (t = " << time_ << " s): the time step collapsed to " << dt
+        << " s, below Time Stepping/Minimum Time Step; the fastest particle is " << fastest << " (global id "
+        << ps_.gid(fastest) << ") at speed " << std::sqrt(umax2) << " m/s: the run has gone unstable";
+    throw std::runtime_error(msg.str());
+  }
   return dt;
 }
 

@@ -30,7 +30,7 @@
     </ParameterList>
   </ParameterList>
   <ParameterList name="Physics">
-    <Parameter name="Modules" type="string" value="Body Force, Viscosity, Free Surface, Pressure Projection, Walls"/>
+    <Parameter name="Modules" type="string" value="Body Force, Viscosity, Free Surface, Pressure Projection, Walls, Shifting"/>
   </ParameterList>
   <ParameterList name="Time Stepping">
     <Parameter name="End Time" type="double" value="0.4"/>

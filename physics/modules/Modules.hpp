@@ -93,8 +93,11 @@ class Walls : public Module<Dim> {
     Vec<Dim> lo, hi;
     BoxFaces<Dim> faces;
   };
+  bool alongside(const WallBox& box, const double* x) const;
   std::vector<WallBox> boxes_;
   double dx_;
+  bool noPenetration_;
+  int layers_ = 0;
 };
 
 // "Shifting": Lind et al. (2012) particle shifting. Reads Physics/Shifting.

@@ -1,17 +1,20 @@
 // Fixed wall particles (Koshizuka et al. 1998): several layers that take part in the PPE, so
-// the wall acts as homogeneous Neumann. They never move (only fluid is predicted and corrected),
-// and this module checks after every step that no fluid particle crossed the first wall layer.
+// the wall acts as homogeneous Neumann. They never move (only fluid is predicted and corrected).
+// This module keeps fluid particles from passing the wall faces (optional, "No Penetration") and
+// checks after every step that none crossed the first wall layer.
 #include "physics/modules/Modules.hpp"
 
 #include <Teuchos_Array.hpp>
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
 namespace plunge {
 
 template <int Dim>
-Walls<Dim>::Walls(const ModuleSetup& s) : dx_(s.dx) {
+Walls<Dim>::Walls(const ModuleSetup& s)
+    : dx_(s.dx), noPenetration_(s.scene.sublist("Physics").sublist("Walls").get<bool>("No Penetration")) {
   const auto& blocks = s.scene.sublist("Geometry").sublist("Blocks");
   for (auto it = blocks.begin(); it != blocks.end(); ++it) {
     const auto& b = blocks.sublist(blocks.name(it));
@@ -25,13 +28,33 @@ Walls<Dim>::Walls(const ModuleSetup& s) : dx_(s.dx) {
       box.hi[d] = hi[d];
     }
     box.faces = parseWalledFaces<Dim>(b.get<std::string>("Walled Faces"));
+    layers_ = std::max(layers_, b.get<int>("Layers"));
     boxes_.push_back(box);
   }
 }
 
 template <int Dim>
 void Walls<Dim>::apply(StepContext<Dim>& ctx) {
-  const auto& ps = ctx.ps;
+  auto& ps = ctx.ps;
+  if (noPenetration_) {
+    // Kinematic no-penetration: a fluid particle that moved past a walled face (half a spacing
+    // from the first wall layer) is put back on it and loses its velocity into the wall.
+    for (const auto& box : boxes_)
+#pragma omp parallel for schedule(static)
+      for (std::size_t a = 0; a < ps.nOwned; ++a) {
+        if (ps.kind(a) != static_cast<int>(ParticleKind::Fluid) || !alongside(box, &ps.x(a, 0))) continue;
+        for (int d = 0; d < Dim; ++d) {
+          if (box.faces[d][0] && ps.x(a, d) < box.lo[d]) {
+            ps.x(a, d) = box.lo[d];
+            ps.v(a, d) = std::max(ps.v(a, d), 0.0);
+          }
+          if (box.faces[d][1] && ps.x(a, d) > box.hi[d]) {
+            ps.x(a, d) = box.hi[d];
+            ps.v(a, d) = std::min(ps.v(a, d), 0.0);
+          }
+        }
+      }
+  }
   for (const auto& box : boxes_) {
     for (std::size_t a = 0; a < ps.nOwned; ++a) {
       if (ps.kind(a) != static_cast<int>(ParticleKind::Fluid)) continue;
@@ -48,6 +71,17 @@ void Walls<Dim>::apply(StepContext<Dim>& ctx) {
       }
     }
   }
+}
+
+template <int Dim>
+bool Walls<Dim>::alongside(const WallBox& box, const double* x) const {
+  // Within the box's extent on every axis, walls included (open faces end at the box).
+  for (int d = 0; d < Dim; ++d) {
+    const double lo = box.lo[d] - (box.faces[d][0] ? layers_ * dx_ : 0.0);
+    const double hi = box.hi[d] + (box.faces[d][1] ? layers_ * dx_ : 0.0);
+    if (x[d] < lo - dx_ || x[d] > hi + dx_) return false;
+  }
+  return true;
 }
 
 template class Walls<2>;
