@@ -21,3 +21,9 @@ target_link_libraries(plunge_run PUBLIC plunge_scene plunge_snapshot)
 add_executable(plunge main.cpp)
 target_link_libraries(plunge PRIVATE plunge_run)
 set_target_properties(plunge PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# Restart checkpoints (HDF5 C API; the simulation's full particle state and clock).
+add_library(plunge_checkpoint Checkpoint.cpp)
+target_include_directories(plunge_checkpoint SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
+target_link_libraries(plunge_checkpoint PUBLIC plunge_simulation ${HDF5_C_LIBRARIES} MPI::MPI_C)
+target_link_libraries(plunge_run PUBLIC plunge_checkpoint)

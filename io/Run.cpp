@@ -1,16 +1,20 @@
 #include "io/Run.hpp"
 
+#include "io/Checkpoint.hpp"
 #include "io/Snapshot.hpp"
 #include "physics/Simulation.hpp"
 
 #include <Teuchos_XMLParameterListHelpers.hpp>
 #include <omp.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -53,6 +57,115 @@ void writeParticles(const fs::path& dir, const Simulation<Dim>& sim, std::vector
   writeSnapshot((dir / name).string(), f);
   series.push_back({name, sim.time()});
   writeXdmfSeries((dir / "particles.xmf").string(), series, readSnapshot((dir / name).string()));
+}
+
+// The snapshots a restart continues: the entries of the existing particles.xmf (as written by
+// writeXdmfSeries) up to the checkpoint's step whose files are still there.
+std::vector<XdmfEntry> existingSeries(const fs::path& dir, long long step) {
+  std::vector<XdmfEntry> series;
+  std::ifstream in(dir / "particles.xmf");
+  if (!in) return series;
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string xmf = text.str(), timeTag = "<Time Value=\"", positions = ":/position</DataItem>";
+  for (std::size_t at = xmf.find(timeTag); at != std::string::npos; at = xmf.find(timeTag, at)) {
+    at += timeTag.size();
+    const double time = std::strtod(xmf.c_str() + at, nullptr);  // written exactly (to_chars)
+    const std::size_t end = xmf.find(positions, at);
+    if (end == std::string::npos) break;
+    const std::size_t begin = xmf.rfind('>', end) + 1;
+    const std::string file = xmf.substr(begin, end - begin);
+    long long fileStep = -1;
+    if (std::sscanf(file.c_str(), "particles_%lld.h5", &fileStep) == 1 && fileStep <= step &&
+        fs::exists(dir / file))
+      series.push_back({file, time});
+  }
+  return series;
+}
+
+// diagnostics.csv: a fresh run starts it with the header; a restart appends to it, first dropping
+// the rows past the checkpoint's step (from a run killed after its last checkpoint) and a cut-off
+// last line, so every step appears once.
+std::ofstream openDiagnostics(const fs::path& file, bool restart, long long step) {
+  if (restart && fs::exists(file)) {
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    in.close();
+    std::string kept, line;
+    bool changed = false;
+    while (std::getline(text, line)) {
+      char* end = nullptr;
+      const long long rowStep = std::strtoll(line.c_str(), &end, 10);
+      if (text.eof() || (end != line.c_str() && *end == ',' && rowStep > step)) {
+        changed = true;
+        continue;
+      }
+      kept += line + '\n';
+    }
+    if (changed) {
+      const fs::path tmp = file.string() + ".tmp";
+      std::ofstream rewritten(tmp, std::ios::trunc);
+      rewritten << kept;
+      rewritten.close();
+      if (!rewritten) throw std::runtime_error("'" + tmp.string() + "': writing the trimmed diagnostics failed");
+      fs::rename(tmp, file);
+    }
+    return std::ofstream(file, std::ios::app);
+  }
+  std::ofstream csv(file, std::ios::trunc);
+  csv << "step,time,dt,ppe_iterations,ppe_residual,max_speed,fluid_ke,fluid_pe,volume,"
+         "t_neighbours,t_assembly,t_precond,t_solve,t_other\n";
+  return csv;
+}
+
+// SIGINT/SIGTERM ask the run to stop after the current step. The handler only records the signal
+// (nothing else is async-signal-safe); SA_RESETHAND lets a second one kill at once.
+volatile std::sig_atomic_t stopSignal = 0;
+
+void recordStopSignal(int signal) { stopSignal = signal; }
+
+class StopOnSignal {
+ public:
+  StopOnSignal() {
+    stopSignal = 0;
+    struct sigaction action {};
+    action.sa_handler = recordStopSignal;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESTART | SA_RESETHAND;  // SA_RESTART: I/O in progress is not cut short
+    sigaction(SIGINT, &action, &oldInt_);
+    sigaction(SIGTERM, &action, &oldTerm_);
+  }
+  StopOnSignal(const StopOnSignal&) = delete;
+  StopOnSignal& operator=(const StopOnSignal&) = delete;
+  ~StopOnSignal() {
+    sigaction(SIGINT, &oldInt_, nullptr);
+    sigaction(SIGTERM, &oldTerm_, nullptr);
+  }
+  int signal() const { return stopSignal; }
+
+ private:
+  struct sigaction oldInt_ {}, oldTerm_ {};
+};
+
+// One word for a POSIX shell: as it is if it is plain, else single-quoted.
+std::string shellWord(const std::string& s) {
+  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=./:,@%") ==
+                        std::string::npos)
+    return s;
+  std::string q = "'";
+  for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// The command that continues this run from `checkpoint`, with the same output folder and overrides.
+std::string resumeCommand(const SceneInput& scene, const RunOptions& options, const fs::path& checkpoint) {
+  std::string cmd = "plunge run " + shellWord(scene.path);
+  if (!options.outputDir.empty()) cmd += " --output " + shellWord(options.outputDir);
+  if (options.threads > 0) cmd += " --threads " + std::to_string(options.threads);
+  cmd += " --restart " + shellWord(checkpoint.string());
+  for (const auto& o : options.overrides) cmd += " --set " + shellWord(o);
+  return cmd;
 }
 
 // Progress on stderr: rewritten in place on a terminal, plain periodic lines otherwise.
@@ -107,17 +220,38 @@ int run(const SceneInput& scene, const RunOptions& options) {
   std::cout << "modules:";
   for (const auto& m : sim.composedModules()) std::cout << " [" << m << "]";
   std::cout << "\npressure solver: " << sim.solverDescription() << "\noutput: " << dir.string() << "\n";
+  const bool restart = !options.restartFile.empty();
+  if (restart) {
+    readCheckpoint(options.restartFile, sim);
+    std::cout << "restart: " << options.restartFile << " at step " << sim.stepCount() << ", t = " << sim.time()
+              << " s\n";
+  }
 
-  std::ofstream csv(dir / "diagnostics.csv");
-  csv << "step,time,dt,ppe_iterations,ppe_residual,max_speed,fluid_ke,fluid_pe,volume,"
-         "t_neighbours,t_assembly,t_precond,t_solve,t_other\n";
+  std::ofstream csv = openDiagnostics(dir / "diagnostics.csv", restart, sim.stepCount());
   csv << std::setprecision(10);
-  std::vector<XdmfEntry> series;
   const double snapInterval = out.get<double>("Snapshot Interval");
   const int snapEvery = out.get<int>("Snapshot Every Steps");
-  double nextSnapshot = snapInterval > 0 ? sim.time() : 1e300;
-  if (snapInterval > 0 || snapEvery > 0) writeParticles(dir, sim, series);
-  nextSnapshot += snapInterval;
+  // Snapshot times are interval, 2 interval, ... summed from t = 0 as the run proceeds, so a restart
+  // that skips those already due at its time writes the same series as an uninterrupted run.
+  double nextSnapshot = snapInterval > 0 ? snapInterval : 1e300;
+  std::vector<XdmfEntry> series;
+  if (restart) {
+    series = existingSeries(dir, sim.stepCount());
+    if (snapInterval > 0)
+      while (nextSnapshot <= sim.time() * (1 + 1e-12)) nextSnapshot += snapInterval;
+  } else if (snapInterval > 0 || snapEvery > 0) {
+    writeParticles(dir, sim, series);
+  }
+
+  const int checkpointEvery = out.get<int>("Checkpoint Every Steps");
+  const fs::path checkpointPath = dir / out.get<std::string>("Checkpoint File");
+  long long checkpointStep = restart ? sim.stepCount() : -1;  // the step the checkpoint file holds
+  auto checkpoint = [&] {
+    if (checkpointStep == sim.stepCount()) return;
+    csv.flush();  // diagnostics.csv reaches at least as far as the checkpoint
+    writeCheckpoint(checkpointPath.string(), sim, p);
+    checkpointStep = sim.stepCount();
+  };
 
   Progress progress(sim.endTime(), out.get<double>("Progress Interval"));
   progress.start(sim.time(), sim.stepCount());
@@ -125,8 +259,9 @@ int run(const SceneInput& scene, const RunOptions& options) {
   long long iterSum = 0, steps = 0;
   int iterMax = 0;
   const auto wall0 = Clock::now();
+  const StopOnSignal stop;
   try {
-    while (!sim.finished()) {
+    while (!sim.finished() && !stop.signal()) {
       sim.step();
       const StepDiagnostics d = sim.diagnostics();
       csv << d.step << ',' << d.time << ',' << d.dt << ',' << d.ppeIterations << ',' << d.ppeResidual << ','
@@ -145,8 +280,12 @@ int run(const SceneInput& scene, const RunOptions& options) {
         writeParticles(dir, sim, series);
         while (nextSnapshot <= sim.time() * (1 + 1e-12)) nextSnapshot += snapInterval;
       }
+      if (checkpointEvery > 0 && sim.stepCount() % checkpointEvery == 0) checkpoint();
       progress.update(sim.time(), sim.stepCount());
     }
+    // Interrupted: the checkpoint holds the state (no off-schedule snapshot, so a resumed series
+    // matches an uninterrupted one). Finished: the final state, so the run can be extended.
+    if (stop.signal() || checkpointEvery > 0) checkpoint();
   } catch (const std::exception& e) {
     progress.finish();
     csv.flush();
@@ -158,7 +297,8 @@ int run(const SceneInput& scene, const RunOptions& options) {
   }
   progress.update(sim.time(), sim.stepCount(), true);
   progress.finish();
-  writeParticles(dir, sim, series);  // always the final state
+  const int signal = stop.signal();
+  if (!signal) writeParticles(dir, sim, series);  // always the final state
   const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
 
   const double sum = total.neighbours + total.assembly + total.precond + total.solve + total.other;
@@ -167,7 +307,9 @@ int run(const SceneInput& scene, const RunOptions& options) {
               << std::setw(10) << t << " s " << std::setw(6) << std::setprecision(1)
               << (sum > 0 ? 100 * t / sum : 0.0) << " %\n";
   };
-  std::cout << "\nrun finished: " << steps << " steps to t = " << sim.time() << " s in " << std::fixed
+  const char* signalName = signal == SIGINT ? "SIGINT" : "SIGTERM";
+  std::cout << "\n" << (signal ? std::string("run interrupted by ") + signalName : std::string("run finished"))
+            << ": " << steps << " steps to t = " << sim.time() << " s in " << std::fixed
             << std::setprecision(2) << wall << " s wall (" << (wall > 0 ? steps / wall : 0.0) << " steps/s, "
             << std::scientific << std::setprecision(3)
             << (wall > 0 ? double(steps) * ps.size() / wall / omp_get_max_threads() : 0.0)
@@ -180,7 +322,14 @@ int run(const SceneInput& scene, const RunOptions& options) {
   std::cout << "  PPE iterations: mean " << std::setprecision(1) << std::fixed
             << (steps ? double(iterSum) / steps : 0.0) << ", max " << iterMax << "\n"
             << "output: " << fs::absolute(dir).string() << " (diagnostics.csv, " << series.size()
-            << " snapshots, particles.xmf for ParaView)\n";
+            << " snapshots, particles.xmf for ParaView)\n" << std::defaultfloat;
+  if (signal) {
+    std::cout << std::flush;
+    std::cerr << "plunge: " << signalName << ": stopped after step " << sim.stepCount() << " (t = "
+              << std::setprecision(10) << sim.time() << " s); checkpoint written to " << checkpointPath.string()
+              << "\nplunge: resume with: " << resumeCommand(scene, options, checkpointPath) << "\n";
+    return 128 + signal;
+  }
   return 0;
 }
 }  // namespace

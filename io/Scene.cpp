@@ -12,6 +12,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <sstream>
 
 #ifndef PLUNGE_PARAMETER_LISTS_DIR
 #define PLUNGE_PARAMETER_LISTS_DIR "parameter-lists"
@@ -64,6 +66,10 @@ RCP<const ParameterList> blockValidParameters(int dim) {
     b->set("Initial Velocity", vec(0.0, 0.0), "Fluid: uniform initial velocity [m/s]");
     b->set("Initial Strain Rate", vec(0.0, 0.0),
            "Fluid: adds u_d += rate_d * (x_d - centre_d) (e.g. {-100, 100} for the elliptical drop) [1/s]");
+    b->set("Velocity Field", "Linear",
+           "Fluid: Linear (Initial Velocity + Initial Strain Rate) or Taylor-Green: u = -U cos(kx) sin(ky), "
+           "v = U sin(kx) cos(ky) with U = Initial Velocity[0], k = 2 pi / (box width), about the box's lower corner",
+           oneOf({"Linear", "Taylor-Green"}));
     b->set("Layers", 3, "Wall: number of wall-particle layers (the kernel support needs >= 2h/dx)",
            intRange(1, 20));
     b->set("Walled Faces", "left right bottom",
@@ -149,6 +155,15 @@ RCP<const ParameterList> sceneValidParameters() {
            }() + ". A module not named costs nothing.");
     ph.sublist("Body Force", false, "Module 'Body Force'")
         .set("Ramp Time", 0.0, "Gravity is ramped in over this time [s] (0: applied at once)", atLeast(0.0));
+    ParameterList& vi = ph.sublist("Viscosity", false, "Module 'Viscosity' (Morris et al. 1997)");
+    vi.set("Wall Velocity", "Mirror",
+           "Wall particles in the viscous term: Mirror (Morris' extrapolation, no-slip on the wall face) "
+           "or Zero (u = 0 on the wall particles, no-slip half a spacing inside the wall)",
+           oneOf({"Mirror", "Zero"}));
+    vi.set("Mirror Limit", 10.0,
+           "Largest mirror factor beta = 1 + d_wall / d_fluid (Morris used 1.5; 10 keeps 3 layers exact, "
+           "which the Poiseuille case needs for 1 %)",
+           atLeast(1.0, 100.0));
     ph.sublist("Walls", false, "Module 'Walls'")
         .set("No Penetration", true,
              "Fluid particles that pass a walled face are put back on it and lose their velocity into "
@@ -179,6 +194,12 @@ RCP<const ParameterList> sceneValidParameters() {
             atLeast(0.0));
     out.set("Snapshot Every Steps", 0, "Write a particle snapshot every N steps (0: none)", intRange(0, 2000000000));
     out.set("Progress Interval", 2.0, "Seconds of wall clock between progress lines", atLeast(0.0));
+    out.set("Checkpoint Every Steps", 0,
+            "Write a restart checkpoint every N steps and at the end (0: none; SIGINT/SIGTERM always write one)",
+            intRange(0, 2000000000));
+    out.set("Checkpoint File", "checkpoint.h5",
+            "Checkpoint file, relative to the output folder; each replaces the previous one atomically "
+            "(continue with plunge run SCENE --restart FILE)");
 
     s->set("Linear Solver", *linearSolverValidParameters(),
            "Belos solver + Ifpack2/MueLu preconditioner of the PPE; include a preset from parameter-lists/");
@@ -229,11 +250,46 @@ void validateScene(ParameterList& p, const std::string& source) {
 }
 }  // namespace
 
+namespace {
+// "--set Sublist/Include=FILE" swaps a whole sublist for a file (e.g. a solver preset): the
+// file's entries replace the sublist's. Looked up as given, next to the scene, then in
+// parameter-lists/.
+bool applyIncludeOverride(ParameterList& scene, const std::string& scenePath, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos) return false;
+  std::string lhs = assignment.substr(0, eq), file = assignment.substr(eq + 1);
+  const std::string suffix = "Include";
+  if (lhs.size() < suffix.size() || lhs.compare(lhs.size() - suffix.size(), suffix.size(), suffix) != 0)
+    return false;
+  lhs.erase(lhs.size() - suffix.size());
+  ParameterList* target = &scene;
+  std::stringstream names(lhs);
+  for (std::string name; std::getline(names, name, '/');)
+    if (!name.empty()) target = &target->sublist(name);
+  namespace fs = std::filesystem;
+  const std::vector<fs::path> candidates = {fs::path(file), fs::path(scenePath).parent_path() / file,
+                                            fs::path(parameterListsDirectory()) / file};
+  for (const auto& c : candidates) {
+    if (!fs::is_regular_file(c)) continue;
+    const auto included = readParameterFile(c.string(), {parameterListsDirectory()});
+    for (auto it = included->begin(); it != included->end(); ++it) {
+      target->remove(included->name(it), false);
+      target->setEntry(included->name(it), included->entry(it));
+    }
+    return true;
+  }
+  std::string searched;
+  for (const auto& c : candidates) searched += (searched.empty() ? "" : ", ") + c.lexically_normal().string();
+  throw InputError("override '" + assignment + "': include file not found; searched: " + searched);
+}
+}  // namespace
+
 SceneInput loadScene(const std::string& path, const std::vector<std::string>& overrides) {
   SceneInput in;
   in.path = path;
   in.params = readParameterFile(path, {parameterListsDirectory()});
-  for (const auto& o : overrides) applyOverride(*in.params, *sceneValidParameters(), o);
+  for (const auto& o : overrides)
+    if (!applyIncludeOverride(*in.params, path, o)) applyOverride(*in.params, *sceneValidParameters(), o);
   validateScene(*in.params, path);
   in.dimension = in.params->sublist("Domain").get<int>("Dimension");
   return in;

@@ -1,5 +1,5 @@
 // The plunge command line:
-//   plunge run SCENE.xml [--output DIR] [--threads N] [--set "A/B/Name=VALUE"]...
+//   plunge run SCENE.xml [--output DIR] [--threads N] [--restart CHECKPOINT.h5] [--set "A/B/Name=VALUE"]...
 //   plunge check FILE.xml [--set ...]    validate and print the resolved list with its docs
 //   plunge --help                        usage and the complete input reference
 #include "io/ParameterTools.hpp"
@@ -16,12 +16,18 @@
 namespace {
 
 const char* kUsage = R"(usage:
-  plunge run SCENE.xml [--output DIR] [--threads N] [--set "Sublist/Parameter=VALUE"]...
+  plunge run SCENE.xml [--output DIR] [--threads N] [--restart CHECKPOINT.h5]
+             [--set "Sublist/Parameter=VALUE"]...
   plunge check FILE.xml [--set "Sublist/Parameter=VALUE"]...
   plunge --help
 
 run    simulates the scene; writes diagnostics.csv, particles_NNNNNN.h5 snapshots and
        particles.xmf (ParaView) to DIR (default: the scene's Output/Directory).
+       Ctrl-C (SIGINT) or SIGTERM stops it after the current step with a checkpoint (exit
+       status 130 or 143); Output/Checkpoint Every Steps writes them periodically too.
+--restart  continues a run from a checkpoint (DIR/checkpoint.h5) of the same scene: to the
+       scene's end time, appending to diagnostics.csv and the snapshot series. Maximum Steps
+       counts from step 0, so raise it (--set) to go further than the first run.
 check  validates a scene, or a reusable sublist such as parameter-lists/*.xml, and prints
        it fully resolved: defaults filled in, each parameter with its doc string.
 --set  overrides one parameter, validated exactly like the file (repeatable), e.g.
@@ -29,7 +35,7 @@ check  validates a scene, or a reusable sublist such as parameter-lists/*.xml, a
 )";
 
 struct Args {
-  std::string command, file, output;
+  std::string command, file, output, restart;
   int threads = 0;
   std::vector<std::string> overrides;
 };
@@ -45,6 +51,7 @@ Args parse(int argc, char** argv) {
     };
     if (s == "--help" || s == "-h") a.command = "help";
     else if (s == "--output") a.output = value("--output");
+    else if (s == "--restart") a.restart = value("--restart");
     else if (s == "--threads") {
       const std::string v = value("--threads");
       char* end = nullptr;
@@ -90,7 +97,7 @@ int dispatch(const Args& a) {
     throw plunge::InputError("unknown command '" + a.command + "' (run, check or --help)");
   if (a.file.empty()) throw plunge::InputError("plunge " + a.command + " needs an XML file");
   if (a.command == "check") return check(a);
-  return plunge::runScene(plunge::loadScene(a.file, a.overrides), {a.output, a.threads});
+  return plunge::runScene(plunge::loadScene(a.file, a.overrides), {a.output, a.threads, a.restart, a.overrides});
 }
 
 }  // namespace

@@ -43,7 +43,7 @@ ParticleSet<Dim> buildSceneParticles(const ParameterList& scene) {
   const auto& blocks = scene.sublist("Geometry").sublist("Blocks");
   ParticleBuilder<Dim> builder;
   // Initial velocity per block: u = U + rate * (x - centre), applied after building.
-  struct Motion { std::size_t begin, end; Vec<Dim> u, rate, centre; };
+  struct Motion { std::size_t begin, end; Vec<Dim> u, rate, centre, lo; double width; bool taylorGreen; };
   std::vector<Motion> motions;
   for (auto it = blocks.begin(); it != blocks.end(); ++it) {
     const std::string name = blocks.name(it);
@@ -71,6 +71,10 @@ ParticleSet<Dim> buildSceneParticles(const ParameterList& scene) {
       m.u = vecOf<Dim>(b, "Initial Velocity");
       m.rate = vecOf<Dim>(b, "Initial Strain Rate");
       m.centre = centre;
+      m.lo = lo;
+      m.width = hi[0] - lo[0];
+      m.taylorGreen = b.get<std::string>("Velocity Field") == "Taylor-Green";
+      if (m.taylorGreen && !box) throw std::invalid_argument("Velocity Field = Taylor-Green needs Shape = Box");
       motions.push_back(m);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument("Geometry/Blocks/" + name + ": " + e.what());
@@ -78,8 +82,16 @@ ParticleSet<Dim> buildSceneParticles(const ParameterList& scene) {
   }
   ParticleSet<Dim> ps = builder.build();
   for (const auto& m : motions)
-    for (std::size_t a = m.begin; a < m.end; ++a)
+    for (std::size_t a = m.begin; a < m.end; ++a) {
+      if (m.taylorGreen) {
+        // Taylor-Green vortex (2D; in 3D the same field in x-y, w = 0).
+        const double k = 2.0 * M_PI / m.width, X = ps.x(a, 0) - m.lo[0], Y = ps.x(a, 1) - m.lo[1];
+        ps.v(a, 0) = -m.u[0] * std::cos(k * X) * std::sin(k * Y);
+        ps.v(a, 1) = m.u[0] * std::sin(k * X) * std::cos(k * Y);
+        continue;
+      }
       for (int d = 0; d < Dim; ++d) ps.v(a, d) = m.u[d] + m.rate[d] * (ps.x(a, d) - m.centre[d]);
+    }
   return ps;
 }
 

@@ -235,27 +235,27 @@ SolveReport PressureSolver::solve(const PressureSystem& sys, const GlobalIdView&
   }
   auto problem = rcp(new Belos::LinearProblem<SC, MV, OP>(m.A, X, B));
   if (!M.is_null()) problem->setRightPrec(M);
-  problem->setProblem();
-  m.belos->setProblem(problem);
-
-  t0 = std::chrono::steady_clock::now();
-  const Belos::ReturnType belosResult = m.belos->solve();
-  report.tSolve = seconds(t0);
-  report.iterations = m.belos->getNumIters();
   report.tolerance = m.params.sublist("Solver Parameters").get<double>("Convergence Tolerance");
 
-  // The achieved residual, computed rather than trusted from the solver.
+  // Belos tests its implicit (recursively updated) residual, which can drift from the true one;
+  // when they disagree by more than 10x, solve once more from the current iterate.
   MV R(map, 1);
-  m.A->apply(*X, R);
-  R.update(1.0, *B, -1.0);
   Teuchos::Array<double> rn(1), bn(1);
-  R.norm2(rn());
   B->norm2(bn());
-  report.relativeResidual = bn[0] > 0.0 ? rn[0] / bn[0] : rn[0];
-  // Belos must report convergence, and the true residual must agree with it within a factor
-  // of 10 (Belos tests the implicit, recursively updated residual, which drifts a little).
-  report.converged =
-      belosResult == Belos::Converged && report.relativeResidual <= 10.0 * report.tolerance;
+  t0 = std::chrono::steady_clock::now();
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    problem->setProblem();
+    m.belos->setProblem(problem);
+    const Belos::ReturnType belosResult = m.belos->solve();
+    report.iterations += m.belos->getNumIters();
+    m.A->apply(*X, R);
+    R.update(1.0, *B, -1.0);
+    R.norm2(rn());
+    report.relativeResidual = bn[0] > 0.0 ? rn[0] / bn[0] : rn[0];
+    report.converged = belosResult == Belos::Converged && report.relativeResidual <= 10.0 * report.tolerance;
+    if (report.converged || belosResult != Belos::Converged) break;
+  }
+  report.tSolve = seconds(t0);
 
   {
     auto x = X->getData(0);

@@ -48,3 +48,7 @@ foreach(case hydrostatic_tank dam_break)
            --output ${CMAKE_CURRENT_BINARY_DIR}/run-${case} --set "Time Stepping/Maximum Steps=15")
   set_tests_properties("run:${case}" PROPERTIES LABELS regression PASS_REGULAR_EXPRESSION "run finished: 15 steps")
 endforeach()
+add_test(NAME check:include-override
+  COMMAND plunge check ${PROJECT_SOURCE_DIR}/examples/dam_break/scene.xml --set "Linear Solver/Include=cg-muelu.xml")
+set_tests_properties(check:include-override PROPERTIES LABELS params
+  PASS_REGULAR_EXPRESSION "Preconditioner Package = MueLu")

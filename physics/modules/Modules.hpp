@@ -24,14 +24,33 @@ class BodyForce : public Module<Dim> {
   double rampTime_;
 };
 
-// "Viscosity": Morris (1997) viscous term. Reads Fluid/Viscosity.
+// The wall blocks of a scene: boxes whose walled faces carry wall-particle layers.
+template <int Dim>
+struct WallBox {
+  std::string name;
+  Vec<Dim> lo, hi;
+  BoxFaces<Dim> faces;
+  int layers = 0;
+  // Distance from x to the nearest walled face: > 0 inside the box, < 0 inside the wall.
+  double faceDistance(const double* x) const;
+};
+template <int Dim>
+std::vector<WallBox<Dim>> wallBoxes(const Teuchos::ParameterList& scene);
+
+// "Viscosity": Morris (1997) viscous term. Reads Fluid/Viscosity and Physics/Viscosity.
 template <int Dim>
 class Viscosity : public Module<Dim> {
  public:
-  explicit Viscosity(const ModuleSetup&) {}
+  explicit Viscosity(const ModuleSetup& s);
   std::string name() const override { return "Viscosity"; }
   Stage stage() const override { return Stage::Predictor; }
   void apply(StepContext<Dim>& ctx) override;
+
+ private:
+  std::vector<WallBox<Dim>> walls_;
+  bool mirror_;
+  double betaMax_;
+  std::vector<double> wallDistance_;  // per particle, distance to the nearest walled face
 };
 
 // "Free Surface": Nair-Tomar or a detection criterion. Reads the "Free Surface" sublist.
@@ -88,16 +107,10 @@ class Walls : public Module<Dim> {
   void apply(StepContext<Dim>& ctx) override;
 
  private:
-  struct WallBox {
-    std::string name;
-    Vec<Dim> lo, hi;
-    BoxFaces<Dim> faces;
-  };
-  bool alongside(const WallBox& box, const double* x) const;
-  std::vector<WallBox> boxes_;
+  bool alongside(const WallBox<Dim>& box, const double* x) const;
+  std::vector<WallBox<Dim>> boxes_;
   double dx_;
   bool noPenetration_;
-  int layers_ = 0;
 };
 
 // "Shifting": Lind et al. (2012) particle shifting. Reads Physics/Shifting.

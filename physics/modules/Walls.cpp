@@ -13,13 +13,23 @@
 namespace plunge {
 
 template <int Dim>
-Walls<Dim>::Walls(const ModuleSetup& s)
-    : dx_(s.dx), noPenetration_(s.scene.sublist("Physics").sublist("Walls").get<bool>("No Penetration")) {
-  const auto& blocks = s.scene.sublist("Geometry").sublist("Blocks");
+double WallBox<Dim>::faceDistance(const double* x) const {
+  double d = 1e300;
+  for (int k = 0; k < Dim; ++k) {
+    if (faces[k][0]) d = std::min(d, x[k] - lo[k]);
+    if (faces[k][1]) d = std::min(d, hi[k] - x[k]);
+  }
+  return d;
+}
+
+template <int Dim>
+std::vector<WallBox<Dim>> wallBoxes(const Teuchos::ParameterList& scene) {
+  std::vector<WallBox<Dim>> boxes;
+  const auto& blocks = scene.sublist("Geometry").sublist("Blocks");
   for (auto it = blocks.begin(); it != blocks.end(); ++it) {
     const auto& b = blocks.sublist(blocks.name(it));
     if (b.get<std::string>("Kind") != "Wall") continue;
-    WallBox box;
+    WallBox<Dim> box;
     box.name = blocks.name(it);
     const auto& lo = b.get<Teuchos::Array<double>>("Lower Corner");
     const auto& hi = b.get<Teuchos::Array<double>>("Upper Corner");
@@ -28,10 +38,17 @@ Walls<Dim>::Walls(const ModuleSetup& s)
       box.hi[d] = hi[d];
     }
     box.faces = parseWalledFaces<Dim>(b.get<std::string>("Walled Faces"));
-    layers_ = std::max(layers_, b.get<int>("Layers"));
-    boxes_.push_back(box);
+    box.layers = b.get<int>("Layers");
+    boxes.push_back(box);
   }
+  return boxes;
 }
+
+template <int Dim>
+Walls<Dim>::Walls(const ModuleSetup& s)
+    : boxes_(wallBoxes<Dim>(s.scene)),
+      dx_(s.dx),
+      noPenetration_(s.scene.sublist("Physics").sublist("Walls").get<bool>("No Penetration")) {}
 
 template <int Dim>
 void Walls<Dim>::apply(StepContext<Dim>& ctx) {
@@ -74,16 +91,20 @@ void Walls<Dim>::apply(StepContext<Dim>& ctx) {
 }
 
 template <int Dim>
-bool Walls<Dim>::alongside(const WallBox& box, const double* x) const {
+bool Walls<Dim>::alongside(const WallBox<Dim>& box, const double* x) const {
   // Within the box's extent on every axis, walls included (open faces end at the box).
   for (int d = 0; d < Dim; ++d) {
-    const double lo = box.lo[d] - (box.faces[d][0] ? layers_ * dx_ : 0.0);
-    const double hi = box.hi[d] + (box.faces[d][1] ? layers_ * dx_ : 0.0);
+    const double lo = box.lo[d] - (box.faces[d][0] ? box.layers * dx_ : 0.0);
+    const double hi = box.hi[d] + (box.faces[d][1] ? box.layers * dx_ : 0.0);
     if (x[d] < lo - dx_ || x[d] > hi + dx_) return false;
   }
   return true;
 }
 
+template struct WallBox<2>;
+template struct WallBox<3>;
+template std::vector<WallBox<2>> wallBoxes<2>(const Teuchos::ParameterList&);
+template std::vector<WallBox<3>> wallBoxes<3>(const Teuchos::ParameterList&);
 template class Walls<2>;
 template class Walls<3>;
 
