@@ -52,3 +52,66 @@ add_test(NAME check:include-override
   COMMAND plunge check ${PROJECT_SOURCE_DIR}/examples/dam_break/scene.xml --set "Linear Solver/Include=cg-muelu.xml")
 set_tests_properties(check:include-override PROPERTIES LABELS params
   PASS_REGULAR_EXPRESSION "Preconditioner Package = MueLu")
+
+# Verification cases run in full with their comparison script (targets in each compare.py).
+add_test(NAME verify:elliptical_drop
+  COMMAND sh -c "$<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/elliptical_drop/scene.xml --output ${CMAKE_CURRENT_BINARY_DIR}/verify-drop > ${CMAKE_CURRENT_BINARY_DIR}/verify-drop.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/elliptical_drop/compare.py ${CMAKE_CURRENT_BINARY_DIR}/verify-drop")
+set_tests_properties(verify:elliptical_drop PROPERTIES LABELS verification TIMEOUT 600)
+
+# Checkpoint/restart: exact round trip, restart equality, refused checkpoints (GoogleTest) ...
+plunge_unit_test(test_checkpoint unit SOURCES CheckpointTest.cpp LIBS plunge_run)
+target_compile_definitions(test_checkpoint PRIVATE PLUNGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# ... a periodic checkpoint, then `plunge run --restart` from it to a later step ...
+set(PLUNGE_RESTART_SCENE ${PROJECT_SOURCE_DIR}/examples/dam_break/scene.xml)
+set(PLUNGE_RESTART_DIR ${CMAKE_CURRENT_BINARY_DIR}/run-dam_break-restart)
+add_test(NAME run:dam_break-checkpoint
+  COMMAND plunge run ${PLUNGE_RESTART_SCENE} --output ${PLUNGE_RESTART_DIR} --set "Geometry/Particle Spacing=0.0073"
+          --set "Output/Checkpoint Every Steps=10" --set "Time Stepping/Maximum Steps=20")
+set_tests_properties(run:dam_break-checkpoint PROPERTIES LABELS regression FIXTURES_SETUP dam_break_checkpoint
+  PASS_REGULAR_EXPRESSION "run finished: 20 steps")
+add_test(NAME run:dam_break-restart
+  COMMAND plunge run ${PLUNGE_RESTART_SCENE} --output ${PLUNGE_RESTART_DIR}
+          --restart ${PLUNGE_RESTART_DIR}/checkpoint.h5 --set "Geometry/Particle Spacing=0.0073"
+          --set "Time Stepping/Maximum Steps=30")
+set_tests_properties(run:dam_break-restart PROPERTIES LABELS regression FIXTURES_REQUIRED dam_break_checkpoint
+  PASS_REGULAR_EXPRESSION "restart: [^\n]*checkpoint.h5 at step 20.*run finished: 10 steps")
+# ... and SIGINT/SIGTERM: a clean stop with a checkpoint and status 130/143, then a restart from it.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/signal-restart.sh [=[
+# usage: signal-restart.sh PLUNGE SCENE OUTDIR SIGNAL STATUS
+set -u
+plunge=$1 scene=$2 out=$3 signal=$4 status=$5
+fail() { echo "FAIL: $*"; exit 1; }
+rm -rf "$out" "$out.log"
+mkdir -p "$out"
+"$plunge" run "$scene" --output "$out" >"$out.log" 2>&1 &
+pid=$!
+# Signal once the simulation is built (its header printed), a few seconds into the run.
+for i in $(seq 600); do grep -q '^output:' "$out.log" && break; sleep 0.1; done
+sleep 3
+kill -s "$signal" $pid
+wait $pid
+rc=$?
+cat "$out.log"
+[ $rc -eq "$status" ] || fail "exit status $rc, expected $status"
+grep -q "plunge: SIG$signal: stopped after step" "$out.log" || fail "no stop message"
+grep -q "resume with: plunge run .* --restart" "$out.log" || fail "no resume command"
+[ -f "$out/checkpoint.h5" ] || fail "no checkpoint $out/checkpoint.h5"
+step=$(sed -n 's/.*stopped after step \([0-9]*\).*/\1/p' "$out.log")
+[ -n "$step" ] || fail "no step in the message"
+"$plunge" run "$scene" --output "$out" --restart "$out/checkpoint.h5" \
+  --set "Time Stepping/Maximum Steps=$((step + 5))" || fail "restart failed"
+rows=$(grep -c '^[0-9]' "$out/diagnostics.csv")
+[ "$rows" -eq $((step + 5)) ] || fail "diagnostics.csv has $rows rows, expected $((step + 5))"
+]=])
+foreach(signal INT TERM)
+  if(signal STREQUAL INT)
+    set(status 130)
+  else()
+    set(status 143)
+  endif()
+  add_test(NAME run:dam_break-SIG${signal}
+    COMMAND sh ${CMAKE_CURRENT_BINARY_DIR}/signal-restart.sh $<TARGET_FILE:plunge> ${PLUNGE_RESTART_SCENE}
+            ${CMAKE_CURRENT_BINARY_DIR}/run-dam_break-sig${signal} ${signal} ${status})
+  set_tests_properties(run:dam_break-SIG${signal} PROPERTIES LABELS regression TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "run finished: 5 steps" FAIL_REGULAR_EXPRESSION "FAIL:")
+endforeach()
