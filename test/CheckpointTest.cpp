@@ -1,0 +1,214 @@
+// Checkpoint and restart: the file holds every particle array exactly, a run restarted from it
+// continues as the uninterrupted run does, and a checkpoint of another scene (dimension, particle
+// count) or a file that is not one is refused with a message naming the file and both values.
+#include "io/Checkpoint.hpp"
+#include "io/Scene.hpp"
+#include "physics/Simulation.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+using namespace plunge;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string example(const std::string& name) {
+  return std::string(PLUNGE_SOURCE_DIR) + "/examples/" + name + "/scene.xml";
+}
+
+// The dam break at twice the example's spacing, 40 steps: about a second.
+SceneInput smallDamBreak(const std::string& spacing = "0.0073") {
+  return loadScene(example("dam_break"),
+                   {"Geometry/Particle Spacing=" + spacing, "Time Stepping/Maximum Steps=40"});
+}
+
+// A scratch folder per test, removed afterwards.
+class Checkpoint : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / ("plunge-checkpoint-" + std::string(info->name()) + "-" +
+                                        std::to_string(getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  fs::path dir_;
+};
+
+// max |a - b| over all entries of two views of one shape, relative to max |a|.
+template <class View>
+double relativeDifference(const View& a, const View& b) {
+  double diff = 0.0, scale = 0.0;
+  for (std::size_t i = 0; i < a.span(); ++i) {
+    diff = std::max(diff, std::abs(a.data()[i] - b.data()[i]));
+    scale = std::max(scale, std::abs(a.data()[i]));
+  }
+  return scale > 0 ? diff / scale : diff;
+}
+
+template <class View>
+bool identical(const View& a, const View& b) {
+  return a.span() == b.span() && std::equal(a.data(), a.data() + a.span(), b.data());
+}
+
+void expectMentions(const std::string& msg, const std::vector<std::string>& parts) {
+  for (const auto& part : parts) EXPECT_NE(msg.find(part), std::string::npos) << "'" << part << "' not in: " << msg;
+}
+
+}  // namespace
+
+TEST_F(Checkpoint, HoldsEveryParticleArrayAndTheClockExactly) {
+  const auto scene = smallDamBreak();
+  Simulation<2> sim(*scene.params);
+  for (int i = 0; i < 5; ++i) sim.step();
+  const std::string file = path("checkpoint.h5");
+  writeCheckpoint(file, sim, *scene.params);
+  EXPECT_FALSE(fs::exists(file + ".tmp"));
+
+  const CheckpointInfo info = readCheckpointInfo(file);
+  EXPECT_EQ(info.dimension, 2);
+  EXPECT_EQ(info.particles, sim.particles().size());
+  EXPECT_EQ(info.step, 5);
+  EXPECT_EQ(info.time, sim.time());
+
+  Simulation<2> loaded(*scene.params);
+  readCheckpoint(file, loaded);
+  EXPECT_EQ(loaded.stepCount(), sim.stepCount());
+  EXPECT_EQ(loaded.time(), sim.time());  // bit for bit
+  const auto &a = sim.particles(), &b = loaded.particles();
+  EXPECT_TRUE(identical(a.x, b.x));
+  EXPECT_TRUE(identical(a.v, b.v));
+  EXPECT_TRUE(identical(a.mass, b.mass));
+  EXPECT_TRUE(identical(a.rho, b.rho));
+  EXPECT_TRUE(identical(a.p, b.p));
+  EXPECT_TRUE(identical(a.kind, b.kind));
+  EXPECT_TRUE(identical(a.body, b.body));
+  EXPECT_TRUE(identical(a.gid, b.gid));
+
+  // A later checkpoint replaces the earlier one.
+  sim.step();
+  writeCheckpoint(file, sim, *scene.params);
+  EXPECT_EQ(readCheckpointInfo(file).step, 6);
+}
+
+TEST_F(Checkpoint, RestartedRunMatchesTheUninterruptedRun) {
+  const auto scene = smallDamBreak();
+  Simulation<2> whole(*scene.params);
+  while (!whole.finished()) whole.step();
+  ASSERT_EQ(whole.stepCount(), 40);
+
+  const std::string file = path("checkpoint.h5");
+  {
+    Simulation<2> first(*scene.params);
+    for (int i = 0; i < 20; ++i) first.step();
+    writeCheckpoint(file, first, *scene.params);
+  }
+  Simulation<2> resumed(*scene.params);
+  readCheckpoint(file, resumed);
+  ASSERT_EQ(resumed.stepCount(), 20);
+  while (!resumed.finished()) resumed.step();  // Maximum Steps counts from step 0: 20 more
+  ASSERT_EQ(resumed.stepCount(), 40);
+  EXPECT_EQ(resumed.time(), whole.time());
+
+  const auto &a = whole.particles(), &b = resumed.particles();
+  ASSERT_TRUE(identical(a.gid, b.gid));  // same particles in the same order
+  const double dx = relativeDifference(a.x, b.x), dv = relativeDifference(a.v, b.v),
+               dp = relativeDifference(a.p, b.p);
+  std::cout << "restart vs uninterrupted, " << a.size() << " particles at step 40: max |difference| / max |field| = "
+            << dx << " (x), " << dv << " (v), " << dp << " (p)\n";
+  EXPECT_LE(dx, 1e-12);
+  EXPECT_LE(dv, 1e-12);
+  EXPECT_LE(dp, 1e-12);
+}
+
+TEST_F(Checkpoint, RefusesAnotherParticleCount) {
+  const auto scene = smallDamBreak();
+  Simulation<2> sim(*scene.params);
+  sim.step();
+  const std::string file = path("checkpoint.h5");
+  writeCheckpoint(file, sim, *scene.params);
+
+  const auto coarser = smallDamBreak("0.0146");
+  Simulation<2> other(*coarser.params);
+  ASSERT_NE(other.particles().size(), sim.particles().size());
+  try {
+    readCheckpoint(file, other);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    expectMentions(e.what(), {file, std::to_string(sim.particles().size()) + " particles",
+                              "scene produced " + std::to_string(other.particles().size())});
+  }
+  EXPECT_EQ(other.stepCount(), 0);  // untouched
+}
+
+TEST_F(Checkpoint, RefusesAnotherDimension) {
+  // A 4 x 4 x 4 block of water: the smallest 3D scene.
+  const std::string scene3 = path("cube.xml");
+  std::ofstream(scene3) << R"xml(<ParameterList name="Scene">
+  <ParameterList name="Domain">
+    <Parameter name="Dimension" type="int" value="3"/>
+    <Parameter name="Lower Corner" type="Array(double)" value="{-0.1, -0.1, -0.1}"/>
+    <Parameter name="Upper Corner" type="Array(double)" value="{0.3, 0.3, 0.3}"/>
+  </ParameterList>
+  <ParameterList name="Fluid">
+    <Parameter name="Gravity" type="Array(double)" value="{0.0, 0.0, -9.81}"/>
+  </ParameterList>
+  <ParameterList name="Geometry">
+    <Parameter name="Particle Spacing" type="double" value="0.05"/>
+    <ParameterList name="Blocks">
+      <ParameterList name="Water">
+        <Parameter name="Kind" type="string" value="Fluid"/>
+        <Parameter name="Lower Corner" type="Array(double)" value="{0.0, 0.0, 0.0}"/>
+        <Parameter name="Upper Corner" type="Array(double)" value="{0.2, 0.2, 0.2}"/>
+      </ParameterList>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Physics">
+    <Parameter name="Modules" type="string" value="Body Force"/>
+  </ParameterList>
+</ParameterList>
+)xml";
+  const auto cube = loadScene(scene3);
+  ASSERT_EQ(cube.dimension, 3);
+  Simulation<3> sim3(*cube.params);
+  const std::string file = path("checkpoint3d.h5");
+  writeCheckpoint(file, sim3, *cube.params);
+  EXPECT_EQ(readCheckpointInfo(file).dimension, 3);
+
+  const auto scene = smallDamBreak();
+  Simulation<2> sim2(*scene.params);
+  try {
+    readCheckpoint(file, sim2);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    expectMentions(e.what(), {file, "3D checkpoint", "scene is 2D"});
+  }
+}
+
+TEST_F(Checkpoint, RefusesMissingAndForeignFiles) {
+  const auto scene = smallDamBreak();
+  Simulation<2> sim(*scene.params);
+  const std::string missing = path("missing.h5"), text = path("notes.h5");
+  std::ofstream(text) << "not HDF5\n";
+  for (const auto& [file, what] : {std::pair{missing, "no such checkpoint file"},
+                                  std::pair{text, "opening the file as HDF5 failed"}}) {
+    try {
+      readCheckpoint(file, sim);
+      ADD_FAILURE() << "expected an error for " << file;
+    } catch (const std::runtime_error& e) {
+      expectMentions(e.what(), {file, what});
+    }
+  }
+}
