@@ -34,6 +34,21 @@ std::size_t ParticleSet<Dim>::count(ParticleKind k) const {
 }
 
 template <int Dim>
+std::pair<std::size_t, double> ParticleSet<Dim>::fastest() const {
+  std::size_t index = 0;
+  double umax2 = 0.0;
+  for (std::size_t i = 0; i < nOwned; ++i) {
+    double u2 = 0.0;
+    for (int d = 0; d < Dim; ++d) u2 += v(i, d) * v(i, d);
+    if (u2 > umax2) {
+      umax2 = u2;
+      index = i;
+    }
+  }
+  return {index, std::sqrt(umax2)};
+}
+
+template <int Dim>
 void ParticleBuilder<Dim>::add(const std::vector<Vec<Dim>>& positions, ParticleKind kind,
                                double rho, double dx, int body) {
   const double mass = rho * std::pow(dx, Dim);

@@ -8,6 +8,7 @@
 #include "core/Types.hpp"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace plunge {
@@ -35,6 +36,8 @@ struct ParticleSet {
   // Allocates n particles, all owned, zero-initialised.
   void allocate(std::size_t n);
   std::size_t count(ParticleKind k) const;
+  // The owned particle with the largest speed, and that speed (index 0, speed 0 if none).
+  std::pair<std::size_t, double> fastest() const;
 };
 
 // Collects particles from the geometry generators, then builds a ParticleSet in one allocation.

@@ -18,6 +18,23 @@ const MethodName kMethods[] = {{FreeSurfaceMethod::NairTomar, "Nair-Tomar"},
                                {FreeSurfaceMethod::DivR, "Div r"},
                                {FreeSurfaceMethod::NeighbourCount, "Neighbour Count"},
                                {FreeSurfaceMethod::None, "None"}};
+
+// Calls f(r) for every point of a lattice of spacing dx at distance 0 < r < R from the origin.
+template <int Dim, class F>
+void forEachLatticeNeighbour(double R, double dx, F&& f) {
+  const int m = static_cast<int>(std::ceil(R / dx));
+  std::array<int, Dim> i;
+  i.fill(-m);
+  while (true) {
+    double r2 = 0.0;
+    for (int d = 0; d < Dim; ++d) r2 += (i[d] * dx) * (i[d] * dx);
+    if (r2 > 0.0 && r2 < R * R) f(std::sqrt(r2));
+    int d = 0;
+    while (d < Dim && i[d] == m) i[d++] = -m;
+    if (d == Dim) return;
+    ++i[d];
+  }
+}
 }  // namespace
 
 FreeSurfaceMethod freeSurfaceMethodFromName(const std::string& name) {
@@ -62,39 +79,15 @@ double fullSupportSum(const Kernel<Dim>& kernel, double dx, FullSupportValue how
     return s * dr / 3.0;
   }
   // Lattice sum around a particle at a lattice point (0 excluded).
-  const int m = static_cast<int>(std::ceil(R / dx));
   double s = 0.0;
-  std::array<int, Dim> i;
-  i.fill(-m);
-  while (true) {
-    double r2 = 0.0;
-    for (int d = 0; d < Dim; ++d) r2 += (i[d] * dx) * (i[d] * dx);
-    const double r = std::sqrt(r2);
-    if (r > 0.0 && r < R) s += std::pow(dx, Dim) * F(r);
-    int d = 0;
-    while (d < Dim && i[d] == m) i[d++] = -m;
-    if (d == Dim) break;
-    ++i[d];
-  }
+  forEachLatticeNeighbour<Dim>(R, dx, [&](double r) { s += std::pow(dx, Dim) * F(r); });
   return s;
 }
 
 template <int Dim>
 int fullSupportNeighbourCount(const Kernel<Dim>& kernel, double dx) {
-  const double R = kernel.supportRadius();
-  const int m = static_cast<int>(std::ceil(R / dx));
   int count = 0;
-  std::array<int, Dim> i;
-  i.fill(-m);
-  while (true) {
-    double r2 = 0.0;
-    for (int d = 0; d < Dim; ++d) r2 += (i[d] * dx) * (i[d] * dx);
-    if (r2 > 0.0 && r2 < R * R) ++count;
-    int d = 0;
-    while (d < Dim && i[d] == m) i[d++] = -m;
-    if (d == Dim) break;
-    ++i[d];
-  }
+  forEachLatticeNeighbour<Dim>(kernel.supportRadius(), dx, [&](double) { ++count; });
   return count;
 }
 

@@ -176,15 +176,9 @@ double Simulation<Dim>::chooseTimeStep() const {
   const auto& ts = scene_.sublist("Time Stepping");
   double dt = ts.get<double>("Time Step");
   if (ts.get<std::string>("Mode") == "Adaptive") {
-    const double h = kernel_->h();
-    double umax2 = 0.0;
-    for (std::size_t a = 0; a < ps_.nOwned; ++a) {
-      double u2 = 0.0;
-      for (int d = 0; d < Dim; ++d) u2 += ps_.v(a, d) * ps_.v(a, d);
-      umax2 = std::max(umax2, u2);
-    }
+    const double h = kernel_->h(), umax = ps_.fastest().second;
     dt = ts.get<double>("Maximum Time Step");
-    if (umax2 > 0.0) dt = std::min(dt, ts.get<double>("CFL Factor") * h / std::sqrt(umax2));
+    if (umax > 0.0) dt = std::min(dt, ts.get<double>("CFL Factor") * h / umax);
     if (mu_ > 0.0) dt = std::min(dt, ts.get<double>("Viscous Factor") * h * h * rho0_ / mu_);
     const double g = std::sqrt(dot<Dim>(gravity_, gravity_));
     if (g > 0.0) dt = std::min(dt, ts.get<double>("Force Factor") * std::sqrt(h / g));
@@ -193,17 +187,11 @@ double Simulation<Dim>::chooseTimeStep() const {
   const double left = endTime_ - time_;
   if (left > 0.0 && dt > left * (1.0 - 1e-9)) return left;
   if (dt < ts.get<double>("Minimum Time Step")) {
-    std::size_t fastest = 0;
-    double umax2 = -1.0;
-    for (std::size_t a = 0; a < ps_.nOwned; ++a) {
-      double u2 = 0.0;
-      for (int d = 0; d < Dim; ++d) u2 += ps_.v(a, d) * ps_.v(a, d);
-      if (u2 > umax2) { umax2 = u2; fastest = a; }
-    }
+    const auto [fastest, umax] = ps_.fastest();
     std::ostringstream msg;
     msg << "step " << step_ + 1 << " (t = " << time_ << " s): the time step collapsed to " << dt
         << " s, below Time Stepping/Minimum Time Step; the fastest particle is " << fastest << " (global id "
-        << ps_.gid(fastest) << ") at speed " << std::sqrt(umax2) << " m/s: the run has gone unstable";
+        << ps_.gid(fastest) << ") at speed " << umax << " m/s: the run has gone unstable";
     throw std::runtime_error(msg.str());
   }
   return dt;

@@ -1,11 +1,12 @@
 <!-- Dam break (Koshizuka & Oka 1996): a water column L = 0.146 m wide and 2L high released in a
-     tank 4L wide. Compare the surge front x_front/L against T = t sqrt(2g/L) up to T = 3. -->
+     tank 4L wide. Compare the surge front x_front/L against T = t sqrt(2g/L) up to T = 3
+     (t = 0.3 s is T = 3.5, just after the surge reaches the far wall). -->
 <ParameterList name="Scene">
   <Parameter name="Name" type="string" value="dam_break"/>
   <ParameterList name="Domain">
     <Parameter name="Dimension" type="int" value="2"/>
     <Parameter name="Lower Corner" type="Array(double)" value="{-0.05, -0.05}"/>
-    <Parameter name="Upper Corner" type="Array(double)" value="{0.634, 0.6}"/>
+    <Parameter name="Upper Corner" type="Array(double)" value="{0.634, 1.0}"/>
   </ParameterList>
   <ParameterList name="Fluid">
     <Parameter name="Density" type="double" value="1000.0"/>
@@ -23,7 +24,7 @@
       <ParameterList name="Tank">
         <Parameter name="Kind" type="string" value="Wall"/>
         <Parameter name="Lower Corner" type="Array(double)" value="{0.0, 0.0}"/>
-        <Parameter name="Upper Corner" type="Array(double)" value="{0.584, 0.438}"/>
+        <Parameter name="Upper Corner" type="Array(double)" value="{0.584, 0.584}"/>
         <Parameter name="Layers" type="int" value="3"/>
         <Parameter name="Walled Faces" type="string" value="left right bottom"/>
       </ParameterList>
@@ -33,7 +34,7 @@
     <Parameter name="Modules" type="string" value="Body Force, Viscosity, Free Surface, Pressure Projection, Walls, Shifting"/>
   </ParameterList>
   <ParameterList name="Time Stepping">
-    <Parameter name="End Time" type="double" value="0.4"/>
+    <Parameter name="End Time" type="double" value="0.3"/>
     <Parameter name="Mode" type="string" value="Adaptive"/>
     <Parameter name="CFL Factor" type="double" value="0.2"/>
     <Parameter name="Maximum Time Step" type="double" value="5.0e-4"/>

@@ -116,7 +116,7 @@ def main():
         ys, us = fluid_profile(snaps[i], y0)
         a2.plot(series(yy, snaps[i]["time"], F, H, nu), yy, "-", color=f"C{j}", lw=1,
                 label=f"t = {snaps[i]['time']:.2g} s")
-        a2.plot(us, ys, ".", ms=2, color=f"C{j}")
+        a2.plot(us, ys, ".", ms=4, color=f"C{j}")
     a2.set_xlabel("u [m/s]")
     a2.set_ylabel("y [m]")
     a2.set_title("start-up: series (lines), sim (dots)")

@@ -26,13 +26,7 @@ void Shifting<Dim>::apply(StepContext<Dim>& ctx) {
   auto& ps = ctx.ps;
   const auto nb = ctx.nb();
   const std::size_t n = ps.nOwned;
-  double umax = 0.0;
-  for (std::size_t a = 0; a < n; ++a) {
-    double u2 = 0.0;
-    for (int d = 0; d < Dim; ++d) u2 += ps.v(a, d) * ps.v(a, d);
-    umax = std::max(umax, u2);
-  }
-  const double D = A_ * ctx.kernel.h() * std::sqrt(umax) * ctx.dt;
+  const double D = A_ * ctx.kernel.h() * ps.fastest().second * ctx.dt;
   const double wdx = ctx.kernel.W(dx_);
   if (shift_.extent(0) != n) shift_ = VectorView<Dim>("shift", n);
   const double w0 = ctx.kernel.W(0.0);
