@@ -245,7 +245,7 @@ int run(const SceneInput& scene, const RunOptions& options) {
 
   const int checkpointEvery = out.get<int>("Checkpoint Every Steps");
   const fs::path checkpointPath = dir / out.get<std::string>("Checkpoint File");
-  long long checkpointStep = restart ? sim.stepCount() : -1;  // the step the checkpoint file holds
+  long long checkpointStep = -1;  // the step this run last wrote a checkpoint at
   auto checkpoint = [&] {
     if (checkpointStep == sim.stepCount()) return;
     csv.flush();  // diagnostics.csv reaches at least as far as the checkpoint
@@ -297,8 +297,8 @@ int run(const SceneInput& scene, const RunOptions& options) {
   }
   progress.update(sim.time(), sim.stepCount(), true);
   progress.finish();
-  const int signal = stop.signal();
-  if (!signal) writeParticles(dir, sim, series);  // always the final state
+  const int stoppedBy = stop.signal();
+  if (!stoppedBy) writeParticles(dir, sim, series);  // always the final state
   const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
 
   const double sum = total.neighbours + total.assembly + total.precond + total.solve + total.other;
@@ -307,8 +307,8 @@ int run(const SceneInput& scene, const RunOptions& options) {
               << std::setw(10) << t << " s " << std::setw(6) << std::setprecision(1)
               << (sum > 0 ? 100 * t / sum : 0.0) << " %\n";
   };
-  const char* signalName = signal == SIGINT ? "SIGINT" : "SIGTERM";
-  std::cout << "\n" << (signal ? std::string("run interrupted by ") + signalName : std::string("run finished"))
+  const char* signalName = stoppedBy == SIGINT ? "SIGINT" : "SIGTERM";
+  std::cout << "\n" << (stoppedBy ? std::string("run interrupted by ") + signalName : std::string("run finished"))
             << ": " << steps << " steps to t = " << sim.time() << " s in " << std::fixed
             << std::setprecision(2) << wall << " s wall (" << (wall > 0 ? steps / wall : 0.0) << " steps/s, "
             << std::scientific << std::setprecision(3)
@@ -323,12 +323,12 @@ int run(const SceneInput& scene, const RunOptions& options) {
             << (steps ? double(iterSum) / steps : 0.0) << ", max " << iterMax << "\n"
             << "output: " << fs::absolute(dir).string() << " (diagnostics.csv, " << series.size()
             << " snapshots, particles.xmf for ParaView)\n" << std::defaultfloat;
-  if (signal) {
+  if (stoppedBy) {
     std::cout << std::flush;
     std::cerr << "plunge: " << signalName << ": stopped after step " << sim.stepCount() << " (t = "
               << std::setprecision(10) << sim.time() << " s); checkpoint written to " << checkpointPath.string()
               << "\nplunge: resume with: " << resumeCommand(scene, options, checkpointPath) << "\n";
-    return 128 + signal;
+    return 128 + stoppedBy;
   }
   return 0;
 }

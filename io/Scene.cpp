@@ -121,6 +121,10 @@ RCP<const ParameterList> sceneValidParameters() {
            "Nair-Tomar: the full-support diagonal from the continuous integral (default: more accurate "
            "with the 0.95 threshold, see README) or the lattice sum",
            oneOf(fullSupportValueNames()));
+    fs.set("Wall Correction", true,
+           "Nair-Tomar: wall particles whose fluid side is cut by the free surface (walls above the water) "
+           "also get the missing fluid neighbours at p = 0 on their diagonal, so they do not push on the "
+           "surface fluid");
     fs.set("Detection Threshold", 0.0,
            "Detection criteria: a particle is on the surface below this; 0 = the criterion's default "
            "(Density 0.99, Shepard 0.97, Div r Dim-0.5, Neighbour Count 0.8)",

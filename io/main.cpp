@@ -23,15 +23,17 @@ const char* kUsage = R"(usage:
 
 run    simulates the scene; writes diagnostics.csv, particles_NNNNNN.h5 snapshots and
        particles.xmf (ParaView) to DIR (default: the scene's Output/Directory).
-       Ctrl-C (SIGINT) or SIGTERM stops it after the current step with a checkpoint (exit
-       status 130 or 143); Output/Checkpoint Every Steps writes them periodically too.
---restart  continues a run from a checkpoint (DIR/checkpoint.h5) of the same scene: to the
-       scene's end time, appending to diagnostics.csv and the snapshot series. Maximum Steps
-       counts from step 0, so raise it (--set) to go further than the first run.
+       Ctrl-C (SIGINT) or SIGTERM stops it after the current step, writing a checkpoint
+       (DIR/checkpoint.h5; exit status 130 or 143); Output/Checkpoint Every Steps writes
+       them periodically.
 check  validates a scene, or a reusable sublist such as parameter-lists/*.xml, and prints
        it fully resolved: defaults filled in, each parameter with its doc string.
 --set  overrides one parameter, validated exactly like the file (repeatable), e.g.
        --set "Geometry/Particle Spacing=0.01" --set "Linear Solver/Include=gmres-riluk.xml"
+--restart CHECKPOINT.h5
+       continues a run of the same scene from its checkpoint to the scene's end time,
+       appending to diagnostics.csv and the snapshot series in DIR. Maximum Steps counts
+       from step 0: raise it (--set) to go beyond the first run's.
 )";
 
 struct Args {

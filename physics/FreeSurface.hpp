@@ -28,7 +28,9 @@ std::vector<std::string> freeSurfaceMethodNames();
 std::vector<std::string> fullSupportValueNames();
 
 // What the free-surface condition does to one PPE row.
-enum class SurfaceRow : unsigned char { Interior = 0, Corrected = 1, Dirichlet = 2 };
+// Augmented: a wall row whose fluid side is cut by the free surface (wall above the water): its
+// diagonal gets the missing fluid neighbours' contribution at p = 0 on top of the assembled one.
+enum class SurfaceRow : unsigned char { Interior = 0, Corrected = 1, Dirichlet = 2, Augmented = 3 };
 
 struct FreeSurfaceSettings {
   FreeSurfaceMethod method = FreeSurfaceMethod::NairTomar;

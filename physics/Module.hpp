@@ -53,8 +53,10 @@ class Module {
   virtual std::string name() const = 0;
   virtual Stage stage() const = 0;
   virtual void apply(StepContext<Dim>& ctx) = 0;
-  // Stage::PressureCondition only: marks rows Corrected/Dirichlet.
-  virtual void classifyRows(const StepContext<Dim>& ctx, std::vector<SurfaceRow>& rows) const {}
+  // Stage::PressureCondition only: marks rows Corrected/Dirichlet/Augmented; for Augmented rows
+  // `missing` gets the sum of V_b F_ab over the missing neighbours (<= 0).
+  virtual void classifyRows(const StepContext<Dim>& ctx, std::vector<SurfaceRow>& rows,
+                            std::vector<double>& missing) {}
   // Stage::PressureCondition only: the full-support diagonal value K of corrected rows.
   virtual double fullSupportK() const { return 0.0; }
   // Stage::PressureCondition only: whether the condition fixes the pressure level (Dirichlet).

@@ -34,7 +34,8 @@ void buildPressureGraph(const NeighbourList& list, PressureSystem& sys) {
 
 template <int Dim>
 void assemblePressureMatrix(const Neighbourhood<Dim>& nb, const std::vector<SurfaceRow>& surface,
-                            double fullSupportK, PressureSystem& sys, double etaOverH) {
+                            double fullSupportK, PressureSystem& sys, double etaOverH,
+                            const std::vector<double>* missing) {
   const auto& ps = nb.particles;
   const std::size_t n = nb.rows();
   if (sys.rows() != n || surface.size() != n)
@@ -62,6 +63,7 @@ void assemblePressureMatrix(const Neighbourhood<Dim>& nb, const std::vector<Surf
       case SurfaceRow::Interior: val[diag] = diagSum; break;
       case SurfaceRow::Corrected: val[diag] = -2.0 / ps.rho(a) * fullSupportK; break;
       case SurfaceRow::Dirichlet: val[diag] = 1.0; break;
+      case SurfaceRow::Augmented: val[diag] = diagSum - 2.0 / ps.rho(a) * (missing ? (*missing)[a] : 0.0); break;
     }
   }
 }
@@ -75,8 +77,8 @@ void setPressureRhs(const ScalarView& divergence, double dt, const std::vector<S
 }
 
 template void assemblePressureMatrix<2>(const Neighbourhood<2>&, const std::vector<SurfaceRow>&, double,
-                                        PressureSystem&, double);
+                                        PressureSystem&, double, const std::vector<double>*);
 template void assemblePressureMatrix<3>(const Neighbourhood<3>&, const std::vector<SurfaceRow>&, double,
-                                        PressureSystem&, double);
+                                        PressureSystem&, double, const std::vector<double>*);
 
 }  // namespace plunge

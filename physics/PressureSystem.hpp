@@ -29,11 +29,12 @@ void buildPressureGraph(const NeighbourList& list, PressureSystem& sys);
 
 // Values of A from the current positions. `surface` comes from FreeSurfaceCondition::classify:
 // Corrected rows get the diagonal -(2/rho_a) K (K = fullSupportK, the missing neighbours at
-// p = 0); Dirichlet rows become identity rows. The graph must match `nb.list`.
+// p = 0); Augmented rows add -(2/rho_a) missing[a] to the assembled diagonal; Dirichlet rows
+// become identity rows. The graph must match `nb.list`.
 template <int Dim>
 void assemblePressureMatrix(const Neighbourhood<Dim>& nb, const std::vector<SurfaceRow>& surface,
                             double fullSupportK, PressureSystem& sys,
-                            double etaOverH = kDefaultEtaOverH);
+                            double etaOverH = kDefaultEtaOverH, const std::vector<double>* missing = nullptr);
 
 // Sets b = -div / dt, and b = 0 on Dirichlet rows.
 void setPressureRhs(const ScalarView& divergence, double dt, const std::vector<SurfaceRow>& surface,

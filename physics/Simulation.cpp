@@ -137,7 +137,7 @@ Simulation<Dim>::Simulation(const ParameterList& scene) : scene_(scene) {
   const ModuleSetup setup{scene, dx_, h};
   auto& registry = ModuleRegistry<Dim>::instance();
   std::vector<std::string> names = splitModuleList(scene.sublist("Physics").get<std::string>("Modules"));
-  std::vector<const Module<Dim>*> conditions;
+  std::vector<Module<Dim>*> conditions;
   bool projection = false;
   for (const auto& n : names) {
     if (n == "Pressure Projection") { projection = true; continue; }

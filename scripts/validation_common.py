@@ -105,3 +105,110 @@ def check(label, value, limit, strict=False):
     ok = value < limit if strict else value <= limit
     print(f"{'PASS' if ok else 'FAIL'}  {label}: {value:.4g} (target {'<' if strict else '<='} {limit:.4g})")
     return bool(ok)
+
+
+# ---- running plunge (benchmarks/*.py) --------------------------------------------------------
+ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+_FIRST = re.compile(r"^plunge: .*?(\d+) particles:.*?;\s*(\d+) threads?")
+_FINISHED = re.compile(r"run finished: (\d+) steps to t = (\S+) s in (\S+) s wall")
+_FAILED = re.compile(r"run failed at step (\d+) \(t = ([^\s)]+) s")
+
+
+def parse_run_log(out, err=""):
+    """Numbers of a plunge run's printed output (OUT: stdout, ERR: stderr): particles and threads
+    (first line), steps, t_end and wall_s (final 'run finished' line; None when absent) and the
+    first error line of ERR (one mentioning fail/error/unknown/terminate/abort), if any; a
+    'run failed at step N (t = T s)' line gives steps and t_end."""
+    info = {"particles": None, "threads": None, "steps": None, "t_end": None, "wall_s": None,
+            "error": None}
+    for line in (out + "\n" + err).splitlines():
+        m = _FIRST.search(line)
+        if m and info["particles"] is None:
+            info["particles"], info["threads"] = int(m.group(1)), int(m.group(2))
+        m = _FINISHED.search(line)
+        if m:
+            info["steps"], info["t_end"], info["wall_s"] = int(m.group(1)), float(m.group(2)), float(m.group(3))
+    lines = err.splitlines()
+    for i, line in enumerate(lines):
+        if re.search(r"fail|error|unknown|terminate|abort", line, re.I):
+            info["error"] = line.strip()
+            if line.startswith("terminate called") and i + 1 < len(lines):
+                info["error"] += " " + lines[i + 1].strip()  # the what(): line
+            m = _FAILED.search(line)
+            if m:
+                info["steps"], info["t_end"] = int(m.group(1)), float(m.group(2))
+            break
+    return info
+
+
+def run_plunge(scene, out_dir, sets=(), plunge=None, threads=None, timeout=None):
+    """plunge run SCENE --output OUT_DIR [--set S]... (OUT_DIR emptied first; THREADS, when
+    given, goes in OMP_NUM_THREADS: the CLI's --threads N is also handed to Kokkos::initialize,
+    which aborts on it); its stdout + stderr are kept in OUT_DIR.log. Returns parse_run_log's
+    dict plus 'rc' (None on a timeout, when 'error' says so), 'ok' (exit 0 with a 'run finished'
+    line), 'cmd', 'log', 'elapsed_s' (wall clock around the process) and 'cpu_s' (its user +
+    system CPU time)."""
+    import resource
+    import shlex
+    import shutil
+    import subprocess
+    import time
+    plunge = plunge or os.path.join(ROOT, "build", "plunge")
+    if os.path.isdir(out_dir):
+        shutil.rmtree(out_dir)
+    os.makedirs(os.path.dirname(os.path.abspath(out_dir)), exist_ok=True)
+    cmd = [plunge, "run", scene, "--output", out_dir]
+    for s in sets:
+        cmd += ["--set", s]
+    env = dict(os.environ)
+    if threads:
+        env["OMP_NUM_THREADS"] = str(threads)
+    t0 = time.time()
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    try:
+        proc = subprocess.run(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                              text=True, timeout=timeout, env=env)
+        rc, out, err = proc.returncode, proc.stdout, proc.stderr
+    except subprocess.TimeoutExpired as e:
+        rc = None
+        out = e.stdout.decode() if isinstance(e.stdout, bytes) else (e.stdout or "")
+        err = e.stderr.decode() if isinstance(e.stderr, bytes) else (e.stderr or "")
+    elapsed = time.time() - t0
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
+    log = out_dir.rstrip("/") + ".log"
+    with open(log, "w") as f:
+        f.write("$ " + " ".join(shlex.quote(c) for c in cmd) + "\n" + out + "\n--- stderr ---\n" + err)
+    info = parse_run_log(out, err)
+    if rc is None:
+        info["error"] = f"timeout after {timeout:g} s (killed)"
+    elif rc != 0 and info["error"] is None:
+        lines = [l.strip() for l in err.splitlines() if l.strip()]
+        info["error"] = lines[-1] if lines else f"exit status {rc}"
+    info.update(rc=rc, ok=(rc == 0 and info["wall_s"] is not None), cmd=cmd, log=log,
+                elapsed_s=elapsed, cpu_s=cpu)
+    return info
+
+
+def run_compare(script, run_dir, args=(), save=None):
+    """/usr/bin/python3 SCRIPT RUN_DIR [ARGS]... (a compare.py; it exits non-zero on a missed
+    target, which is not an error here). Returns (exit status, stdout + stderr); the text is also
+    written to SAVE when given."""
+    import subprocess
+    proc = subprocess.run(["/usr/bin/python3", script, run_dir, *args], cwd=ROOT,
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if save:
+        with open(save, "w") as f:
+            f.write(proc.stdout)
+    return proc.returncode, proc.stdout
+
+
+def grab_float(pattern, text, default=float("nan")):
+    """float(group 1) of the first match of the regex PATTERN in TEXT, DEFAULT without one."""
+    m = re.search(pattern, text)
+    if not m:
+        return default
+    try:
+        return float(m.group(1))
+    except ValueError:
+        return default

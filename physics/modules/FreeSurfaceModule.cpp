@@ -2,6 +2,9 @@
 // detection criterion (physics/FreeSurface.hpp). Without this module the PPE has no free surface.
 #include "physics/modules/Modules.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace plunge {
 
 namespace {
@@ -20,11 +23,76 @@ FreeSurfaceSettings settingsFrom(const Teuchos::ParameterList& scene) {
 template <int Dim>
 FreeSurfaceModule<Dim>::FreeSurfaceModule(const ModuleSetup& s)
     : condition_(settingsFrom(s.scene), Kernel<Dim>(kernelTypeFromName(s.scene.sublist("Kernel").get<std::string>("Type")), s.h),
-                 s.dx) {}
+                 s.dx),
+      walls_(wallBoxes<Dim>(s.scene)),
+      wallCorrection_(s.scene.sublist("Free Surface").get<bool>("Wall Correction")),
+      etaOverH_(s.scene.sublist("Pressure").get<double>("Laplacian Eta")) {}
 
 template <int Dim>
-void FreeSurfaceModule<Dim>::classifyRows(const StepContext<Dim>& ctx, std::vector<SurfaceRow>& rows) const {
+void FreeSurfaceModule<Dim>::computeWallFluidSide(const StepContext<Dim>& ctx) {
+  const auto& ps = ctx.ps;
+  const double dx = ctx.dx, R = ctx.kernel.supportRadius(), eta2 = std::pow(etaOverH_ * ctx.kernel.h(), 2);
+  const double vol = std::pow(dx, Dim);
+  const int m = static_cast<int>(std::ceil(R / dx));
+  wallSideW_.assign(ps.nOwned, 0.0);
+  wallSideF_.assign(ps.nOwned, 0.0);
+  for (std::size_t a = 0; a < ps.nOwned; ++a) {
+    if (ps.kind(a) != static_cast<int>(ParticleKind::Wall)) continue;
+    std::array<int, Dim> i;
+    i.fill(-m);
+    while (true) {
+      Vec<Dim> q, off;
+      double r2 = 0.0;
+      for (int d = 0; d < Dim; ++d) {
+        off[d] = i[d] * dx;
+        q[d] = ps.x(a, d) + off[d];
+        r2 += off[d] * off[d];
+      }
+      const double r = std::sqrt(r2);
+      bool inside = false;
+      for (const auto& w : walls_) {
+        bool in = true;
+        for (int d = 0; d < Dim; ++d) in = in && q[d] > w.lo[d] && q[d] < w.hi[d];
+        inside = inside || in;
+      }
+      if (inside && r > 0.0 && r < R) {
+        wallSideW_[a] += vol * ctx.kernel.W(r);
+        wallSideF_[a] += vol * laplacianWeight<Dim>(off, r, ctx.kernel.gradW(off, r), eta2);
+      }
+      int d = 0;
+      while (d < Dim && i[d] == m) i[d++] = -m;
+      if (d == Dim) break;
+      ++i[d];
+    }
+  }
+}
+
+template <int Dim>
+void FreeSurfaceModule<Dim>::classifyRows(const StepContext<Dim>& ctx, std::vector<SurfaceRow>& rows,
+                                          std::vector<double>& missing) {
   condition_.classify(ctx.nb(), ctx.rho0, rows);
+  if (!wallCorrection_ || walls_.empty() || condition_.settings().method != FreeSurfaceMethod::NairTomar) return;
+  // Walls above the water: the fluid side of their support is air. The missing fluid neighbours
+  // are taken at p = 0, as for fluid particles, so the wall pressure there is ambient.
+  if (wallSideW_.size() != ctx.ps.nOwned) computeWallFluidSide(ctx);
+  const auto& ps = ctx.ps;
+  const auto nb = ctx.nb();
+  const double eta2 = std::pow(etaOverH_ * ctx.kernel.h(), 2);
+  const double threshold = condition_.settings().supportThreshold;
+#pragma omp parallel for schedule(static)
+  for (std::size_t a = 0; a < ps.nOwned; ++a) {
+    if (ps.kind(a) != static_cast<int>(ParticleKind::Wall) || wallSideW_[a] <= 0.0) continue;
+    double w = 0.0, f = 0.0;
+    nb.forEachNeighbour(a, [&](int b, const Vec<Dim>& rab, double r, const Vec<Dim>& g) {
+      if (ps.kind(b) != static_cast<int>(ParticleKind::Fluid)) return;
+      w += ps.volume(b) * ctx.kernel.W(r);
+      f += ps.volume(b) * laplacianWeight<Dim>(rab, r, g, eta2);
+    });
+    if (w < threshold * wallSideW_[a]) {
+      rows[a] = SurfaceRow::Augmented;
+      missing[a] = std::min(0.0, wallSideF_[a] - f);
+    }
+  }
 }
 
 template <int Dim>

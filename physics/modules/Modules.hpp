@@ -61,27 +61,36 @@ class FreeSurfaceModule : public Module<Dim> {
   std::string name() const override { return "Free Surface"; }
   Stage stage() const override { return Stage::PressureCondition; }
   void apply(StepContext<Dim>&) override {}
-  void classifyRows(const StepContext<Dim>& ctx, std::vector<SurfaceRow>& rows) const override;
+  void classifyRows(const StepContext<Dim>& ctx, std::vector<SurfaceRow>& rows,
+                    std::vector<double>& missing) override;
   double fullSupportK() const override { return condition_.fullSupportK(); }
   bool fixesPressureLevel() const override { return condition_.settings().method != FreeSurfaceMethod::None; }
   void surfaceMask(const std::vector<SurfaceRow>& rows, std::vector<unsigned char>& mask) const override;
 
  private:
+  // Wall particles: the kernel sums W and F over a full lattice on the fluid side of the walls
+  // (inside the wall boxes), computed once (walls do not move).
+  void computeWallFluidSide(const StepContext<Dim>& ctx);
+
   FreeSurfaceCondition<Dim> condition_;
+  std::vector<WallBox<Dim>> walls_;
+  bool wallCorrection_;
+  double etaOverH_;
+  std::vector<double> wallSideW_, wallSideF_;
 };
 
 // "Pressure Projection": PPE + velocity correction. Reads "Pressure" and "Linear Solver".
 template <int Dim>
 class PressureProjection : public Module<Dim> {
  public:
-  PressureProjection(const ModuleSetup& s, std::vector<const Module<Dim>*> conditions);
+  PressureProjection(const ModuleSetup& s, std::vector<Module<Dim>*> conditions);
   std::string name() const override { return "Pressure Projection"; }
   Stage stage() const override { return Stage::Projection; }
   void apply(StepContext<Dim>& ctx) override;
   std::string solverDescription() const;
 
  private:
-  std::vector<const Module<Dim>*> conditions_;
+  std::vector<Module<Dim>*> conditions_;
   PressureSolver solver_;
   double etaOverH_;
   DivergenceForm divergence_;
@@ -94,6 +103,7 @@ class PressureProjection : public Module<Dim> {
   VectorView<Dim> gradP_;
   std::vector<SurfaceRow> rows_;
   std::vector<unsigned char> mask_;
+  std::vector<double> missing_;
   PressureSystem system_;
 };
 

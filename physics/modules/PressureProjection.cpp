@@ -17,7 +17,7 @@ double since(std::chrono::steady_clock::time_point t0) {
 
 template <int Dim>
 PressureProjection<Dim>::PressureProjection(const ModuleSetup& s,
-                                            std::vector<const Module<Dim>*> conditions)
+                                            std::vector<Module<Dim>*> conditions)
     : conditions_(std::move(conditions)),
       solver_(s.scene.sublist("Linear Solver")),
       etaOverH_(s.scene.sublist("Pressure").get<double>("Laplacian Eta")) {
@@ -66,11 +66,12 @@ void PressureProjection<Dim>::apply(StepContext<Dim>& ctx) {
 
   // Rows: interior unless a pressure condition (free surface) says otherwise.
   rows_.assign(n, SurfaceRow::Interior);
+  missing_.assign(n, 0.0);
   double K = 0.0;
   bool levelFixed = false;
   mask_.clear();
-  for (const Module<Dim>* c : conditions_) {
-    c->classifyRows(ctx, rows_);
+  for (Module<Dim>* c : conditions_) {
+    c->classifyRows(ctx, rows_, missing_);
     c->surfaceMask(rows_, mask_);
     K = c->fullSupportK();
     levelFixed = levelFixed || c->fixesPressureLevel();
@@ -85,7 +86,7 @@ void PressureProjection<Dim>::apply(StepContext<Dim>& ctx) {
       }
 
   buildPressureGraph(ctx.list, system_);
-  assemblePressureMatrix<Dim>(nb, rows_, K, system_, etaOverH_);
+  assemblePressureMatrix<Dim>(nb, rows_, K, system_, etaOverH_, &missing_);
   setPressureRhs(div_, ctx.dt, rows_, system_);
   ctx.timings.assembly += since(t0);
 
