@@ -1,7 +1,7 @@
 // HDF5 snapshot writer/reader and XDMF series index; see Snapshot.hpp for the file layout.
 #include "io/Snapshot.hpp"
 
-#include <hdf5.h>
+#include "io/Hdf5Support.hpp"
 
 #include <charconv>
 #include <cstdio>
@@ -14,68 +14,7 @@ namespace plunge {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Owns one HDF5 identifier so every exit path, including exceptions, releases it.
-class Handle {
- public:
-  using Closer = herr_t (*)(hid_t);
-  Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {}
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-  ~Handle() { close(); }
-  bool valid() const { return id_ >= 0; }
-  hid_t get() const { return id_; }
-  // Explicit close for the file, whose close is where buffered data is written and can fail.
-  herr_t close() {
-    const herr_t status = id_ >= 0 ? closer_(id_) : 0;
-    id_ = H5I_INVALID_HID;
-    return status;
-  }
-
- private:
-  hid_t id_;
-  Closer closer_;
-};
-
-// Turns off HDF5's printing of its error stack for the duration of one call, so failures reach the
-// caller only as exceptions; the previous handler is restored afterwards.
-class QuietHdf5Errors {
- public:
-  QuietHdf5Errors() {
-    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  }
-  QuietHdf5Errors(const QuietHdf5Errors&) = delete;
-  QuietHdf5Errors& operator=(const QuietHdf5Errors&) = delete;
-  ~QuietHdf5Errors() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
-
- private:
-  H5E_auto2_t func_ = nullptr;
-  void* data_ = nullptr;
-};
-
-// The innermost description on HDF5's error stack (the most specific one, e.g. the OS error of a
-// failed open), then clears the stack so it does not leak into later calls.
-std::string hdf5ErrorDetail() {
-  std::string detail;
-  H5Ewalk2(
-      H5E_DEFAULT, H5E_WALK_UPWARD,
-      [](unsigned, const H5E_error2_t* err, void* out) -> herr_t {
-        auto& s = *static_cast<std::string*>(out);
-        if (s.empty() && err->desc && *err->desc) s = err->desc;
-        return 0;
-      },
-      &detail);
-  H5Eclear2(H5E_DEFAULT);
-  return detail;
-}
-
-[[noreturn]] void fail(const char* function, const std::string& path, const std::string& step) {
-  std::string msg = std::string(function) + ": '" + path + "': " + step + " failed";
-  const std::string detail = hdf5ErrorDetail();
-  if (!detail.empty()) msg += " (" + detail + ")";
-  throw std::runtime_error(msg);
-}
+using namespace hdf5;
 
 // ---- writing -------------------------------------------------------------------------------------
 
