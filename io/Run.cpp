@@ -37,26 +37,42 @@ std::string clockText(double seconds) {
   return buf;
 }
 
+// Output/Fields: which particle fields the snapshots hold (position always).
+struct OutputFields {
+  bool velocity = false, pressure = false, density = false, kind = false, body = false, id = false;
+  explicit OutputFields(const std::string& list) {
+    for (const auto& name : splitFieldList(list)) {
+      velocity |= name == "velocity";
+      pressure |= name == "pressure";
+      density |= name == "density";
+      kind |= name == "kind";
+      body |= name == "body";
+      id |= name == "id";
+    }
+  }
+};
+
 template <int Dim>
-void writeParticles(const fs::path& dir, const Simulation<Dim>& sim, std::vector<XdmfEntry>& series) {
+void writeParticles(const fs::path& dir, const Simulation<Dim>& sim, const OutputFields& fields,
+                    std::vector<XdmfEntry>& series) {
   const auto& ps = sim.particles();
   SnapshotFields f;
   f.dim = Dim;
   f.n = ps.size();
   f.position = ps.x.data();
-  f.velocity = ps.v.data();
-  f.pressure = ps.p.data();
-  f.density = ps.rho.data();
-  f.kind = ps.kind.data();
-  f.body = ps.body.data();
-  f.id = ps.gid.data();
+  f.velocity = fields.velocity ? ps.v.data() : nullptr;
+  f.pressure = fields.pressure ? ps.p.data() : nullptr;
+  f.density = fields.density ? ps.rho.data() : nullptr;
+  f.kind = fields.kind ? ps.kind.data() : nullptr;
+  f.body = fields.body ? ps.body.data() : nullptr;
+  f.id = fields.id ? ps.gid.data() : nullptr;
   f.time = sim.time();
   f.step = sim.stepCount();
   const std::string name = snapshotFileName(sim.stepCount());
   if (!series.empty() && series.back().h5File == name) return;  // already written at this step
   writeSnapshot((dir / name).string(), f);
   series.push_back({name, sim.time()});
-  writeXdmfSeries((dir / "particles.xmf").string(), series, readSnapshot((dir / name).string()));
+  writeXdmfSeries((dir / "particles.xmf").string(), series, f);
 }
 
 // The snapshots a restart continues: the entries of the existing particles.xmf (as written by
@@ -234,13 +250,14 @@ int run(const SceneInput& scene, const RunOptions& options) {
   // Snapshot times are interval, 2 interval, ... summed from t = 0 as the run proceeds, so a restart
   // that skips those already due at its time writes the same series as an uninterrupted run.
   double nextSnapshot = snapInterval > 0 ? snapInterval : 1e300;
+  const OutputFields fields(out.get<std::string>("Fields"));
   std::vector<XdmfEntry> series;
   if (restart) {
     series = existingSeries(dir, sim.stepCount());
     if (snapInterval > 0)
       while (nextSnapshot <= sim.time() * (1 + 1e-12)) nextSnapshot += snapInterval;
   } else if (snapInterval > 0 || snapEvery > 0) {
-    writeParticles(dir, sim, series);
+    writeParticles(dir, sim, fields, series);
   }
 
   const int checkpointEvery = out.get<int>("Checkpoint Every Steps");
@@ -277,7 +294,7 @@ int run(const SceneInput& scene, const RunOptions& options) {
       iterMax = std::max(iterMax, d.ppeIterations);
       ++steps;
       if (sim.time() >= nextSnapshot * (1 - 1e-12) || (snapEvery > 0 && sim.stepCount() % snapEvery == 0)) {
-        writeParticles(dir, sim, series);
+        writeParticles(dir, sim, fields, series);
         while (nextSnapshot <= sim.time() * (1 + 1e-12)) nextSnapshot += snapInterval;
       }
       if (checkpointEvery > 0 && sim.stepCount() % checkpointEvery == 0) checkpoint();
@@ -290,7 +307,7 @@ int run(const SceneInput& scene, const RunOptions& options) {
     progress.finish();
     csv.flush();
     std::cerr << "plunge: run failed at " << e.what() << "\n";
-    writeParticles(dir, sim, series);  // the last good state (the step restored it)
+    writeParticles(dir, sim, fields, series);  // the last good state (the step restored it)
     std::cerr << "plunge: last good state written to " << (dir / snapshotFileName(sim.stepCount())).string()
               << "\n";
     return 1;
@@ -298,7 +315,7 @@ int run(const SceneInput& scene, const RunOptions& options) {
   progress.update(sim.time(), sim.stepCount(), true);
   progress.finish();
   const int stoppedBy = stop.signal();
-  if (!stoppedBy) writeParticles(dir, sim, series);  // always the final state
+  if (!stoppedBy) writeParticles(dir, sim, fields, series);  // always the final state
   const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
 
   const double sum = total.neighbours + total.assembly + total.precond + total.solve + total.other;

@@ -44,6 +44,21 @@ Array<double> vec(std::initializer_list<double> v) { return Array<double>(v.begi
 
 std::string parameterListsDirectory() { return PLUNGE_PARAMETER_LISTS_DIR; }
 
+std::vector<std::string> snapshotFieldNames() {
+  return {"position", "velocity", "pressure", "density", "kind", "body", "id"};
+}
+
+std::vector<std::string> splitFieldList(const std::string& list) {
+  std::vector<std::string> names;
+  std::string item;
+  std::stringstream ss(list);
+  while (std::getline(ss, item, ',')) {
+    std::stringstream words(item);
+    for (std::string w; words >> w;) names.push_back(w);
+  }
+  return names;
+}
+
 RCP<const ParameterList> blockValidParameters(int dim) {
   auto make = [](int dim) {
     // Vector defaults with one entry per dimension.
@@ -197,6 +212,8 @@ RCP<const ParameterList> sceneValidParameters() {
     out.set("Snapshot Interval", 0.0, "Write a particle snapshot every this much simulated time [s] (0: none)",
             atLeast(0.0));
     out.set("Snapshot Every Steps", 0, "Write a particle snapshot every N steps (0: none)", intRange(0, 2000000000));
+    out.set("Fields", "position, velocity, pressure, density, kind, body, id",
+            "Particle fields the snapshots hold (comma separated; position is always written)");
     out.set("Progress Interval", 2.0, "Seconds of wall clock between progress lines", atLeast(0.0));
     out.set("Checkpoint Every Steps", 0,
             "Write a restart checkpoint every N steps and at the end (0: none; SIGINT/SIGTERM always write one)",
@@ -250,6 +267,11 @@ void validateScene(ParameterList& p, const std::string& source) {
                        "'. Allowed: " + allowed);
     }
   }
+  const auto allowedFields = snapshotFieldNames();
+  for (const auto& f : splitFieldList(p.sublist("Output").get<std::string>("Fields")))
+    if (std::find(allowedFields.begin(), allowedFields.end(), f) == allowedFields.end())
+      throw InputError(source + ": parameter 'Output/Fields' names an unknown field '" + f +
+                       "'. Allowed: position, velocity, pressure, density, kind, body, id");
   checkLinearSolverNames(p.sublist("Linear Solver"), source);
 }
 }  // namespace

@@ -23,6 +23,10 @@ struct SceneInput {
   int dimension = 2;
 };
 
+// The particle fields a snapshot can hold, and "position, velocity" split into names.
+std::vector<std::string> snapshotFieldNames();
+std::vector<std::string> splitFieldList(const std::string& list);
+
 // Reads `path`, applies the "--set" overrides in order, validates everything (including the
 // Belos/Ifpack2 names and vector lengths against the dimension). Throws InputError naming the
 // file, the parameter path and what is allowed.

@@ -232,22 +232,20 @@ SnapshotData readSnapshot(const std::string& path) {
   return s;
 }
 
-void writeXdmfSeries(const std::string& xmfPath, const std::vector<XdmfEntry>& entries,
-                     const SnapshotData& layout) {
-  const std::size_t n = layout.n;
-  const std::size_t d = static_cast<std::size_t>(layout.dim);
+namespace {
+// sizes: values of position, velocity, pressure, density, kind, body, id (0: not written).
+void writeXdmf(const std::string& xmfPath, const std::vector<XdmfEntry>& entries, int dim, std::size_t n,
+               const std::size_t (&sizes)[7]) {
+  const std::size_t d = static_cast<std::size_t>(dim);
   if (d != 2 && d != 3)
     throw std::invalid_argument("writeXdmfSeries: '" + xmfPath + "': layout dimension must be 2 or 3");
   const XdmfField fields[] = {
-      {"position", true, "Float", 8, layout.position.size()},
-      {"velocity", true, "Float", 8, layout.velocity.size()},
-      {"pressure", false, "Float", 8, layout.pressure.size()},
-      {"density", false, "Float", 8, layout.density.size()},
-      {"kind", false, "Int", 4, layout.kind.size()},
-      {"body", false, "Int", 4, layout.body.size()},
-      {"id", false, "Int", 8, layout.id.size()},
+      {"position", true, "Float", 8, sizes[0]}, {"velocity", true, "Float", 8, sizes[1]},
+      {"pressure", false, "Float", 8, sizes[2]}, {"density", false, "Float", 8, sizes[3]},
+      {"kind", false, "Int", 4, sizes[4]},       {"body", false, "Int", 4, sizes[5]},
+      {"id", false, "Int", 8, sizes[6]},
   };
-  if (layout.position.empty())
+  if (sizes[0] == 0)
     throw std::invalid_argument("writeXdmfSeries: '" + xmfPath + "': layout has no positions");
   for (const XdmfField& f : fields)
     if (f.size != 0 && f.size != n * (f.vector ? d : 1))
@@ -305,6 +303,24 @@ void writeXdmfSeries(const std::string& xmfPath, const std::vector<XdmfEntry>& e
     }
   }
   commit("writeXdmfSeries", tmpPath, xmfPath);
+}
+}  // namespace
+
+void writeXdmfSeries(const std::string& xmfPath, const std::vector<XdmfEntry>& entries,
+                     const SnapshotData& layout) {
+  const std::size_t sizes[7] = {layout.position.size(), layout.velocity.size(), layout.pressure.size(),
+                                layout.density.size(),  layout.kind.size(),     layout.body.size(),
+                                layout.id.size()};
+  writeXdmf(xmfPath, entries, layout.dim, layout.n, sizes);
+}
+
+void writeXdmfSeries(const std::string& xmfPath, const std::vector<XdmfEntry>& entries,
+                     const SnapshotFields& layout) {
+  const std::size_t n = layout.n, v = n * static_cast<std::size_t>(layout.dim);
+  const std::size_t sizes[7] = {layout.position ? v : 0, layout.velocity ? v : 0, layout.pressure ? n : 0,
+                                layout.density ? n : 0,  layout.kind ? n : 0,     layout.body ? n : 0,
+                                layout.id ? n : 0};
+  writeXdmf(xmfPath, entries, layout.dim, n, sizes);
 }
 
 }  // namespace plunge

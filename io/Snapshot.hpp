@@ -67,5 +67,8 @@ struct XdmfEntry {
 // std::invalid_argument. Written via "<xmfPath>.tmp" and rename; I/O failure throws std::runtime_error.
 void writeXdmfSeries(const std::string& xmfPath, const std::vector<XdmfEntry>& entries,
                      const SnapshotData& layout);
+// The same, with the layout of the snapshot just written (non-null fields are present).
+void writeXdmfSeries(const std::string& xmfPath, const std::vector<XdmfEntry>& entries,
+                     const SnapshotFields& layout);
 
 }  // namespace plunge

@@ -39,7 +39,7 @@ set_tests_properties(check:bad-override-fails PROPERTIES LABELS params
   PASS_REGULAR_EXPRESSION "Kernel/Smoothing Length Factor")
 add_test(NAME plunge:help COMMAND plunge --help)
 set_tests_properties(plunge:help PROPERTIES LABELS params PASS_REGULAR_EXPRESSION "Full Support Value")
-plunge_unit_test(test_simulation unit SOURCES SimulationTest.cpp LIBS plunge_scene)
+plunge_unit_test(test_simulation unit SOURCES SimulationTest.cpp LIBS plunge_scene plunge_snapshot)
 target_compile_definitions(test_simulation PRIVATE PLUNGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # End-to-end: every example runs a few steps through `plunge run` (--set shortens it).
@@ -115,3 +115,13 @@ foreach(signal INT TERM)
   set_tests_properties(run:dam_break-SIG${signal} PROPERTIES LABELS regression TIMEOUT 300
     PASS_REGULAR_EXPRESSION "run finished: 5 steps" FAIL_REGULAR_EXPRESSION "FAIL:")
 endforeach()
+
+# ParaView opens the XDMF series and reads the arrays (only where Debian's pvpython is installed).
+find_program(PLUNGE_PVPYTHON pvpython)
+if(PLUNGE_PVPYTHON)
+  add_test(NAME paraview:xdmf COMMAND ${PLUNGE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/paraview_read.py
+           ${CMAKE_CURRENT_BINARY_DIR}/run-hydrostatic_tank/particles.xmf)
+  set_tests_properties(paraview:xdmf PROPERTIES LABELS regression DEPENDS run:hydrostatic_tank)
+else()
+  message(STATUS "pvpython not found: the ParaView XDMF test is skipped (apt-get install paraview to run it)")
+endif()

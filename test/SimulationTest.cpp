@@ -1,6 +1,7 @@
 // The step composes only the modules a scene names; a module not named is never constructed.
 #include "io/Scene.hpp"
 #include "physics/ModuleRegistry.hpp"
+#include "io/Snapshot.hpp"
 #include "physics/Simulation.hpp"
 
 #include <gtest/gtest.h>
@@ -86,4 +87,41 @@ TEST(Simulation, FailedStepNamesStepAndParticleAndKeepsLastGoodState) {
   }
   EXPECT_EQ(sim.stepCount(), 0);
   EXPECT_EQ(sim.particles().x(0, 1), y0);
+}
+
+TEST(Simulation, SnapshotOfALiveStateReadsBackExactly) {
+  auto scene = loadScene(example("taylor_green"), {"Geometry/Particle Spacing=0.05", "Time Stepping/Maximum Steps=2"});
+  Simulation<2> sim(*scene.params);
+  while (!sim.finished()) sim.step();
+  const auto& ps = sim.particles();
+  SnapshotFields f;
+  f.dim = 2;
+  f.n = ps.size();
+  f.position = ps.x.data();
+  f.velocity = ps.v.data();
+  f.pressure = ps.p.data();
+  f.density = ps.rho.data();
+  f.kind = ps.kind.data();
+  f.body = ps.body.data();
+  f.id = ps.gid.data();
+  f.time = sim.time();
+  f.step = sim.stepCount();
+  const std::string path = ::testing::TempDir() + "/plunge-live-snapshot.h5";
+  writeSnapshot(path, f);
+  const SnapshotData d = readSnapshot(path);
+  ASSERT_EQ(d.n, ps.size());
+  EXPECT_EQ(d.step, 2);
+  EXPECT_EQ(d.time, sim.time());
+  for (std::size_t a = 0; a < ps.size(); ++a) {
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_EQ(d.position[2 * a + k], ps.x(a, k));
+      EXPECT_EQ(d.velocity[2 * a + k], ps.v(a, k));
+    }
+    EXPECT_EQ(d.pressure[a], ps.p(a));
+    EXPECT_EQ(d.density[a], ps.rho(a));
+    EXPECT_EQ(d.kind[a], ps.kind(a));
+    EXPECT_EQ(d.body[a], ps.body(a));
+    EXPECT_EQ(d.id[a], ps.gid(a));
+  }
+  EXPECT_NE(ps.p(ps.size() / 2), 0.0);  // a real pressure field, not zeros
 }
