@@ -3,10 +3,11 @@ import sys
 from paraview import simple, servermanager
 
 reader = simple.XDMFReader(FileNames=[sys.argv[1]])
-times = reader.TimestepValues
-times = times if isinstance(times, (list, tuple)) else [times]
+times = [float(t) for t in reader.TimestepValues]
+assert len(times) >= 2, f"expected a time series, got {times}"
 for t in times:
-    data = servermanager.Fetch(simple.UpdatePipeline(time=t, proxy=reader))
+    reader.UpdatePipeline(t)
+    data = servermanager.Fetch(reader)
     block = data.GetBlock(0) if data.IsA("vtkMultiBlockDataSet") else data
     names = [block.GetPointData().GetArrayName(i) for i in range(block.GetPointData().GetNumberOfArrays())]
     assert block.GetNumberOfPoints() > 0, f"t = {t}: no points"
