@@ -55,7 +55,10 @@ void assemblePressureMatrix(const Neighbourhood<Dim>& nb, const std::vector<Surf
     nb.forEachNeighbour(a, [&](int b, const Vec<Dim>& rab, double r, const Vec<Dim>& g) {
       if (cols[k] == static_cast<int>(a)) diag = k++;
       const double c = ps.volume(b) * 4.0 / (ps.rho(a) + ps.rho(b)) * laplacianWeight<Dim>(rab, r, g, eta2);
-      val[k++] = dirichlet ? 0.0 : c;
+      // A Dirichlet neighbour has p_b = 0: its column entry is dropped (the term c_ab (p_a - 0)
+      // stays on the diagonal), which keeps A symmetric for CG.
+      const bool pinned = static_cast<std::size_t>(b) < n && surface[b] == SurfaceRow::Dirichlet;
+      val[k++] = dirichlet || pinned ? 0.0 : c;
       diagSum -= c;
     });
     if (k < end && cols[k] == static_cast<int>(a)) diag = k;

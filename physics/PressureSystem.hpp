@@ -30,7 +30,8 @@ void buildPressureGraph(const NeighbourList& list, PressureSystem& sys);
 // Values of A from the current positions. `surface` comes from FreeSurfaceCondition::classify:
 // Corrected rows get the diagonal -(2/rho_a) K (K = fullSupportK, the missing neighbours at
 // p = 0); Augmented rows add -(2/rho_a) missing[a] to the assembled diagonal; Dirichlet rows
-// become identity rows. The graph must match `nb.list`.
+// become identity rows and their columns are dropped from the other rows (p = 0 there), so A
+// stays symmetric. The graph must match `nb.list`.
 template <int Dim>
 void assemblePressureMatrix(const Neighbourhood<Dim>& nb, const std::vector<SurfaceRow>& surface,
                             double fullSupportK, PressureSystem& sys,

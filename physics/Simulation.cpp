@@ -229,14 +229,8 @@ void Simulation<Dim>::step() {
   Kokkos::deep_copy(x0_, ps_.x);
   Kokkos::deep_copy(v0_, ps_.v);
   const double dt = chooseTimeStep();
-  StepContext<Dim> ctx{ps_, domain_, *kernel_, list_, x0_, v0_};
-  ctx.dx = dx_;
-  ctx.rho0 = rho0_;
-  ctx.mu = mu_;
-  ctx.gravity = gravity_;
-  ctx.time = time_;
-  ctx.dt = dt;
-  ctx.step = step_;
+  StepContext<Dim> ctx{ps_, domain_, *kernel_, list_, x0_, v0_, dx_, rho0_, mu_, gravity_, time_, dt, step_,
+                       StepTimings{}, 0, 0.0};
   try {
     auto t0 = std::chrono::steady_clock::now();
     // r* = r^n + dt u^n (fluid; walls are fixed).

@@ -40,7 +40,7 @@
     <Parameter name="Maximum Time Step" type="double" value="5.0e-4"/>
   </ParameterList>
   <ParameterList name="Linear Solver">
-    <Parameter name="Include" type="string" value="bicgstab-ilut.xml"/>
+    <Parameter name="Include" type="string" value="cg-muelu.xml"/>
   </ParameterList>
   <ParameterList name="Output">
     <Parameter name="Directory" type="string" value="output/dam_break"/>

@@ -41,7 +41,7 @@
     <Parameter name="Maximum Time Step" type="double" value="2.0e-3"/>
   </ParameterList>
   <ParameterList name="Linear Solver">
-    <Parameter name="Include" type="string" value="bicgstab-ilut.xml"/>
+    <Parameter name="Include" type="string" value="cg-muelu.xml"/>
   </ParameterList>
   <ParameterList name="Output">
     <Parameter name="Directory" type="string" value="output/hydrostatic_tank"/>

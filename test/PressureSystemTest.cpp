@@ -1,0 +1,74 @@
+// The assembled PPE matrix: symmetric (for CG) with every free-surface variant, zero row sums
+// (Laplacian of a constant) on interior rows, and the Nair-Tomar diagonal on corrected rows.
+#include "core/Geometry.hpp"
+#include "core/NeighbourSearch.hpp"
+#include "physics/FreeSurface.hpp"
+#include "physics/PressureSystem.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+using namespace plunge;
+
+TEST(PressureSystem, SymmetricWithEveryFreeSurfaceVariantAndConsistentRows) {
+  const double dx = 0.05;
+  ParticleBuilder<2> b;
+  b.add(fillEllipsoid<2>({0.0, 0.0}, {1.0, 1.0}, dx), ParticleKind::Fluid, 1000.0, dx);
+  auto ps = b.build();
+  Domain<2> dom;
+  dom.lo = {-1.2, -1.2};
+  dom.hi = {1.2, 1.2};
+  Kernel<2> k(KernelType::WendlandC2, 1.5 * dx);
+  NeighbourList list;
+  NeighbourSearch<2>(dom, k.supportRadius()).build(ps, list);
+  Neighbourhood<2> nb{ps, list, k, dom};
+  for (const auto& method : freeSurfaceMethodNames()) {
+    SCOPED_TRACE(method);
+    FreeSurfaceSettings s;
+    s.method = freeSurfaceMethodFromName(method);
+    FreeSurfaceCondition<2> fsc(s, k, dx);
+    std::vector<SurfaceRow> rows;
+    fsc.classify(nb, 1000.0, rows);
+    PressureSystem sys;
+    buildPressureGraph(list, sys);
+    assemblePressureMatrix<2>(nb, rows, fsc.fullSupportK(), sys);
+    std::map<std::pair<int, int>, double> entries;
+    for (std::size_t a = 0; a < sys.rows(); ++a)
+      for (int e = sys.rowPtr(a); e < sys.rowPtr(a + 1); ++e) entries[{int(a), sys.cols(e)}] = sys.values(e);
+    int corrected = 0, dirichlet = 0;
+    for (std::size_t a = 0; a < sys.rows(); ++a) {
+      double rowSum = 0.0, diag = 0.0;
+      for (int e = sys.rowPtr(a); e < sys.rowPtr(a + 1); ++e) {
+        const int c = sys.cols(e);
+        rowSum += sys.values(e);
+        const double transposed = entries[{c, int(a)}];
+        if (c == int(a)) {
+          diag = sys.values(e);
+        } else {
+          EXPECT_DOUBLE_EQ(sys.values(e), transposed) << a << "," << c;
+        }
+      }
+      if (rows[a] == SurfaceRow::Corrected) {
+        ++corrected;
+        EXPECT_NEAR(diag, -2.0 / 1000.0 * fsc.fullSupportK(), 1e-12);
+      } else if (rows[a] == SurfaceRow::Dirichlet) {
+        ++dirichlet;
+        EXPECT_EQ(diag, 1.0);
+      } else {
+        bool touchesDirichlet = false;
+        for (int e = list.offsets(a); e < list.offsets(a + 1); ++e)
+          touchesDirichlet |= rows[list.indices(e)] == SurfaceRow::Dirichlet;
+        if (!touchesDirichlet) {
+          EXPECT_NEAR(rowSum, 0.0, 1e-9 * std::abs(diag)) << a;
+        }
+        EXPECT_GT(diag, 0.0);
+      }
+    }
+    if (s.method == FreeSurfaceMethod::NairTomar) {
+      EXPECT_GT(corrected, 0);
+    } else if (s.method != FreeSurfaceMethod::None) {
+      EXPECT_GT(dirichlet, 0);
+    }
+  }
+}
