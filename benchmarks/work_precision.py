@@ -132,6 +132,20 @@ def order(dxs, errs):
     return float(np.polyfit(d, e, 1)[0])
 
 
+def pairwise(dxs, errs):
+    """Orders log(e_i / e_j) / log(dx_i / dx_j) between successive spacings (coarse to fine)."""
+    pts = sorted(((d, e) for d, e in zip(dxs, errs) if e is not None and np.isfinite(e) and e > 0), reverse=True)
+    return [math.log(e0 / e1) / math.log(d0 / d1) for (d0, e0), (d1, e1) in zip(pts, pts[1:])]
+
+
+def order_text(rows, case, col, preset):
+    """'LSQ (pairwise a, b)' for the legend and the table."""
+    sel = [r for r in rows if r["case"] == case and r["preset"] == preset]
+    dxs, errs = [r["dx"] for r in sel], [r.get(col) for r in sel]
+    pw = pairwise(dxs, errs)
+    return fmt(order(dxs, errs), ".2f") + (f" (pairwise {', '.join(f'{q:.2f}' for q in pw)})" if len(pw) > 1 else "")
+
+
 def measures():
     """(case, column, label) of each error plotted: the drop gives two."""
     out = []
@@ -142,18 +156,7 @@ def measures():
     return out
 
 
-def orders(rows):
-    """{(case, column, preset): observed order} over the rows."""
-    res = {}
-    for case, col, _ in measures():
-        for p in sorted({r["preset"] for r in rows if r["case"] == case}):
-            sel = sorted((r for r in rows if r["case"] == case and r["preset"] == p), key=lambda r: r["dx"])
-            res[(case, col, p)] = order([r["dx"] for r in sel], [r.get(col) for r in sel])
-    return res
-
-
 def write_md(rows, path, args, started):
-    o = orders(rows)
     lines = ["# Work-precision study", "",
              f"`benchmarks/work_precision.py{' --quick' if args.quick else ''}`, {time.strftime('%Y-%m-%d %H:%M', started)}, "
              f"binary `{args.plunge}`, {os.cpu_count()} cores. Error = the case's compare.py measure at "
@@ -169,12 +172,13 @@ def write_md(rows, path, args, started):
                      f"{fmt(r.get('particle_steps_per_s_per_core'), '.3g')} | {fmt(r.get('error'), '.4g')} | "
                      f"{fmt(r.get('pressure_error'), '.4g')} | {fmt(r.get('ppe_iterations_mean'), '.1f')} | "
                      f"{fmt(r.get('load_before'), '.1f')} | {fmt(r.get('cpu_s'), '.1f')} | {r['status']} |")
-    lines += ["", "Observed order of the error in dx (least-squares slope of log error on log dx):", "",
+    lines += ["", "Observed order of the error in dx: least-squares slope of log error on log dx (in brackets "
+              "the orders between successive spacings, coarse to fine; a negative order: the error grew as dx fell):", "",
               "| measure | " + " | ".join(sorted({r['preset'] for r in rows})) + " |",
               "|---|" + "---|" * len({r['preset'] for r in rows})]
     for case, col, label in measures():
         if any(r["case"] == case for r in rows):
-            lines.append(f"| {label} | " + " | ".join(fmt(o.get((case, col, p), float('nan')), '.2f')
+            lines.append(f"| {label} | " + " | ".join(order_text(rows, case, col, p)
                                                    for p in sorted({r['preset'] for r in rows})) + " |")
     lines += ["", "![work-precision](work_precision.png)", ""]
     with open(path, "w") as f:
@@ -182,7 +186,6 @@ def write_md(rows, path, args, started):
 
 
 def plot(rows, path):
-    o = orders(rows)
     ms = [m for m in measures() if any(r["case"] == m[0] for r in rows)]
     ncol = 2 if len(ms) > 1 else 1
     nrow = int(math.ceil(len(ms) / ncol))
@@ -199,7 +202,7 @@ def plot(rows, path):
                 continue
             w, e, d = zip(*pts)
             ax.loglog(w, e, marks[i % len(marks)] + "-", color=f"C{i}",
-                      label=f"{p}: order {fmt(o[(case, col, p)], '.2f')}")
+                      label=f"{p}: order {order_text(rows, case, col, p)}")
             if i == 0:
                 for wi, ei, di in pts:
                     ax.annotate(f"dx={di:g}", (wi, ei), textcoords="offset points", xytext=(4, 4), fontsize=7)

@@ -154,6 +154,11 @@ RCP<const ParameterList> sceneValidParameters() {
            oneOf(gradientFormNames()));
     pr.set("Surface Gradient Form", "Zero Ambient",
            "Pressure gradient at particles the free-surface condition corrects", oneOf(gradientFormNames()));
+    pr.set("Wall Pressure", "Laplacian",
+           "Wall rows of the PPE: Laplacian (Koshizuka: walls solve the same equation, symmetric matrix) or "
+           "Extrapolated (Adami et al. 2012: p_w = Shepard average of the fluid's p + rho g.(x_w - x_f), "
+           "hydrostatically exact; the matrix is not symmetric: use BiCGStab or GMRES)",
+           oneOf({"Laplacian", "Extrapolated"}));
     pr.set("Wall Divergence", "Non-Conservative",
            "Velocity divergence on wall rows: Non-Conservative (Eq. 11), Zero (no source in the wall) or "
            "Same As Fluid (the Divergence Form)",

@@ -30,7 +30,9 @@ std::vector<std::string> fullSupportValueNames();
 // What the free-surface condition does to one PPE row.
 // Augmented: a wall row whose fluid side is cut by the free surface (wall above the water): its
 // diagonal gets the missing fluid neighbours' contribution at p = 0 on top of the assembled one.
-enum class SurfaceRow : unsigned char { Interior = 0, Corrected = 1, Dirichlet = 2, Augmented = 3 };
+// Extrapolated: a wall row p_w = sum_f W_wf (p_f + rho_f g.(x_w - x_f)) / sum_f W_wf over its fluid
+// neighbours f (Adami et al. 2012): hydrostatically consistent wall pressure.
+enum class SurfaceRow : unsigned char { Interior = 0, Corrected = 1, Dirichlet = 2, Augmented = 3, Extrapolated = 4 };
 
 struct FreeSurfaceSettings {
   FreeSurfaceMethod method = FreeSurfaceMethod::NairTomar;

@@ -51,6 +51,8 @@ void assemblePressureMatrix(const Neighbourhood<Dim>& nb, const std::vector<Surf
     int k = begin;
     double diagSum = 0.0;
     const bool dirichlet = surface[a] == SurfaceRow::Dirichlet;
+    const bool extrapolated = surface[a] == SurfaceRow::Extrapolated;
+    double wsum = 0.0;
     // Row entries are a's sorted neighbours with a inserted: walk both in step.
     nb.forEachNeighbour(a, [&](int b, const Vec<Dim>& rab, double r, const Vec<Dim>& g) {
       if (cols[k] == static_cast<int>(a)) diag = k++;
@@ -58,6 +60,12 @@ void assemblePressureMatrix(const Neighbourhood<Dim>& nb, const std::vector<Surf
       // A Dirichlet neighbour has p_b = 0: its column entry is dropped (the term c_ab (p_a - 0)
       // stays on the diagonal), which keeps A symmetric for CG.
       const bool pinned = static_cast<std::size_t>(b) < n && surface[b] == SurfaceRow::Dirichlet;
+      if (extrapolated) {
+        const double w = ps.kind(b) == static_cast<int>(ParticleKind::Fluid) ? nb.kernel.W(r) : 0.0;
+        val[k++] = -w;
+        wsum += w;
+        return;
+      }
       val[k++] = dirichlet || pinned ? 0.0 : c;
       diagSum -= c;
     });
@@ -66,6 +74,9 @@ void assemblePressureMatrix(const Neighbourhood<Dim>& nb, const std::vector<Surf
       case SurfaceRow::Interior: val[diag] = diagSum; break;
       case SurfaceRow::Corrected: val[diag] = -2.0 / ps.rho(a) * fullSupportK; break;
       case SurfaceRow::Dirichlet: val[diag] = 1.0; break;
+      case SurfaceRow::Extrapolated:
+        for (int e = begin; e < end; ++e) val[e] = e == diag ? 1.0 : val[e] / wsum;
+        break;
       case SurfaceRow::Augmented: val[diag] = diagSum - 2.0 / ps.rho(a) * (missing ? (*missing)[a] : 0.0); break;
     }
   }

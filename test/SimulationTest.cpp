@@ -125,3 +125,32 @@ TEST(Simulation, SnapshotOfALiveStateReadsBackExactly) {
   }
   EXPECT_NE(ps.p(ps.size() / 2), 0.0);  // a real pressure field, not zeros
 }
+
+// One step of the tank at rest under full gravity: with extrapolated walls the projection gives
+// the hydrostatic pressure (up to the free surface's half-spacing offset) and leaves the fluid at
+// rest; with Laplacian (Koshizuka) walls the first-step pressure is 12 % low (measured).
+TEST(Simulation, ExtrapolatedWallsGiveHydrostaticPressureInOneStep) {
+  auto scene = loadScene(example("hydrostatic_tank"),
+                         {"Geometry/Particle Spacing=0.025", "Time Stepping/Maximum Steps=1",
+                          "Physics/Body Force/Ramp Time=0", "Pressure/Wall Pressure=Extrapolated",
+                          "Linear Solver/Include=bicgstab-ilut.xml"});
+  Simulation<2> sim(*scene.params);
+  sim.step();
+  const auto& ps = sim.particles();
+  const double g = 9.81, rho = 1000.0, dt = sim.diagnostics().dt;
+  double maxPressureError = 0.0, meanSpeed = 0.0;
+  std::size_t interior = 0;
+  for (std::size_t a = 0; a < ps.size(); ++a) {
+    if (ps.kindOf(a) != ParticleKind::Fluid) continue;
+    const double y = ps.x(a, 1), x = ps.x(a, 0);
+    meanSpeed += std::hypot(ps.v(a, 0), ps.v(a, 1));
+    if (y > 0.9 || x < 0.1 || x > 0.9) continue;
+    ++interior;
+    maxPressureError = std::max(maxPressureError, std::abs(ps.p(a) - rho * g * (1.0 - y)) / (rho * g));
+  }
+  meanSpeed /= ps.count(ParticleKind::Fluid);
+  std::cout << "one step, extrapolated walls: max |p - rho g (H - y)| / (rho g H) = " << maxPressureError
+            << " over " << interior << " particles; mean speed / (g dt) = " << meanSpeed / (g * dt) << "\n";
+  EXPECT_LT(maxPressureError, 0.01);
+  EXPECT_LT(meanSpeed, 0.02 * g * dt);
+}

@@ -97,6 +97,8 @@ class PressureProjection : public Module<Dim> {
   GradientForm bulkGradient_, surfaceGradient_;
   enum class WallDivergence { NonConservative, Zero, SameAsFluid } wallDivergence_;
   bool clampWallSuction_ = true;
+  bool extrapolateWalls_ = false;
+  std::vector<double> wallRhs_;
   bool needsL_ = false;
   TensorView<Dim> L_;
   ScalarView div_, wallDiv_;

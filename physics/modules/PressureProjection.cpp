@@ -30,6 +30,7 @@ PressureProjection<Dim>::PressureProjection(const ModuleSetup& s,
                     : wd == "Non-Conservative" ? WallDivergence::NonConservative
                                                : WallDivergence::SameAsFluid;
   clampWallSuction_ = p.get<bool>("Clamp Wall Suction");
+  extrapolateWalls_ = p.get<std::string>("Wall Pressure") == "Extrapolated";
   needsL_ = divergence_ == DivergenceForm::Corrected || bulkGradient_ == GradientForm::Corrected ||
             surfaceGradient_ == GradientForm::Corrected;
 }
@@ -52,7 +53,29 @@ void PressureProjection<Dim>::apply(StepContext<Dim>& ctx) {
     renormalisation<Dim>(nb, L_);
   }
   if (div_.extent(0) != n) div_ = ScalarView("div u*", n);
+  // Extrapolated walls carry the predictor's acceleration in their pressure (below), so in the
+  // divergence they move with the fluid's predictor increment u* - u^n (Shepard average):
+  // otherwise the body force would be counted twice, once as a wall-velocity jump.
+  if (extrapolateWalls_) {
+#pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a) {
+      if (ps.kind(a) != static_cast<int>(ParticleKind::Wall)) continue;
+      double w = 0.0;
+      Vec<Dim> du{};
+      nb.forEachNeighbour(a, [&](int b, const Vec<Dim>&, double r, const Vec<Dim>&) {
+        if (ps.kind(b) != static_cast<int>(ParticleKind::Fluid)) return;
+        const double wab = ctx.kernel.W(r);
+        w += wab;
+        for (int d = 0; d < Dim; ++d) du[d] += wab * (ps.v(b, d) - ctx.v0(b, d));
+      });
+      for (int d = 0; d < Dim; ++d) ps.v(a, d) = w > 0.0 ? du[d] / w : 0.0;
+    }
+  }
   divergence<Dim>(nb, ps.v, divergence_, L_, div_);
+  if (extrapolateWalls_)
+    for (std::size_t a = 0; a < n; ++a)
+      if (ps.kind(a) == static_cast<int>(ParticleKind::Wall))
+        for (int d = 0; d < Dim; ++d) ps.v(a, d) = 0.0;
   // Wall rows: the one-sided support of the outer wall layers makes the renormalised divergence
   // meaningless there, so walls take the plain form (or none: zero velocity inside the wall).
   if (wallDivergence_ != WallDivergence::SameAsFluid) {
@@ -76,6 +99,27 @@ void PressureProjection<Dim>::apply(StepContext<Dim>& ctx) {
     K = c->fullSupportK();
     levelFixed = levelFixed || c->fixesPressureLevel();
   }
+  // Extrapolated walls (Adami et al. 2012): a wall particle with fluid in its support takes the
+  // fluid's pressure plus the hydrostatic difference; one without is at ambient pressure.
+  if (extrapolateWalls_) {
+    if (wallRhs_.size() != n) wallRhs_.assign(n, 0.0);
+#pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a) {
+      if (ps.kind(a) != static_cast<int>(ParticleKind::Wall)) continue;
+      double w = 0.0, s = 0.0;
+      nb.forEachNeighbour(a, [&](int b, const Vec<Dim>& rab, double r, const Vec<Dim>&) {
+        if (ps.kind(b) != static_cast<int>(ParticleKind::Fluid)) return;
+        const double wab = ctx.kernel.W(r);
+        w += wab;
+        // The fluid's predictor acceleration (u* - u^n) / dt (gravity, viscosity) replaces g.
+        double acc = 0.0;
+        for (int d = 0; d < Dim; ++d) acc += (ps.v(b, d) - ctx.v0(b, d)) / ctx.dt * rab[d];
+        s += wab * ps.rho(b) * acc;
+      });
+      rows_[a] = w > 0.0 ? SurfaceRow::Extrapolated : SurfaceRow::Dirichlet;
+      wallRhs_[a] = w > 0.0 ? s / w : 0.0;
+    }
+  }
   // Without a free surface (closed or periodic boxes) the PPE fixes p only up to a constant:
   // pin the first fluid particle to p = 0.
   if (!levelFixed)
@@ -88,6 +132,9 @@ void PressureProjection<Dim>::apply(StepContext<Dim>& ctx) {
   buildPressureGraph(ctx.list, system_);
   assemblePressureMatrix<Dim>(nb, rows_, K, system_, etaOverH_, &missing_);
   setPressureRhs(div_, ctx.dt, rows_, system_);
+  if (extrapolateWalls_)
+    for (std::size_t a = 0; a < n; ++a)
+      if (rows_[a] == SurfaceRow::Extrapolated) system_.rhs(a) = wallRhs_[a];
   ctx.timings.assembly += since(t0);
 
   const SolveReport report = solver_.solve(system_, ps.gid, ps.p);
