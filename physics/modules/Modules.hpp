@@ -90,6 +90,11 @@ class PressureProjection : public Module<Dim> {
   std::string solverDescription() const;
 
  private:
+  void rightHandSide(StepContext<Dim>& ctx);         // div u* (and extrapolated wall states)
+  void extrapolatedWalls(StepContext<Dim>& ctx);   // wall states of Wall Pressure = Extrapolated
+  double classifyRows(const StepContext<Dim>& ctx);  // returns the full-support K
+  void correctVelocity(StepContext<Dim>& ctx);
+
   std::vector<Module<Dim>*> conditions_;
   PressureSolver solver_;
   double etaOverH_;
@@ -99,6 +104,7 @@ class PressureProjection : public Module<Dim> {
   bool clampWallSuction_ = true;
   bool extrapolateWalls_ = false;
   std::vector<double> wallRhs_;
+  std::vector<unsigned char> wallWet_;
   bool needsL_ = false;
   TensorView<Dim> L_;
   ScalarView div_, wallDiv_;

@@ -42,43 +42,80 @@ std::string PressureProjection<Dim>::solverDescription() const {
 
 template <int Dim>
 void PressureProjection<Dim>::apply(StepContext<Dim>& ctx) {
+  auto t0 = std::chrono::steady_clock::now();
+  rightHandSide(ctx);
+  const double K = classifyRows(ctx);
+  buildPressureGraph(ctx.list, system_);
+  assemblePressureMatrix<Dim>(ctx.nb(), rows_, K, system_, etaOverH_, &missing_);
+  setPressureRhs(div_, ctx.dt, rows_, system_);
+  for (std::size_t a = 0; a < rows_.size(); ++a)
+    if (rows_[a] == SurfaceRow::Extrapolated) system_.rhs(a) = wallRhs_[a];
+  ctx.timings.assembly += since(t0);
+
+  const SolveReport report = solver_.solve(system_, ctx.ps.gid, ctx.ps.p);
+  ctx.timings.precond += report.tPrecond;
+  ctx.timings.solve += report.tSolve;
+  ctx.ppeIterations = report.iterations;
+  ctx.ppeResidual = report.relativeResidual;
+
+  t0 = std::chrono::steady_clock::now();
+  correctVelocity(ctx);
+  ctx.timings.other += since(t0);
+}
+
+template <int Dim>
+void PressureProjection<Dim>::extrapolatedWalls(StepContext<Dim>& ctx) {
+  // Adami et al. (2012): a wall particle takes the Shepard average over its fluid neighbours f of
+  // p_f + rho_f a_f.(x_w - x_f), a_f = (u*_f - u^n_f)/dt the fluid's predictor acceleration
+  // (gravity, viscosity). In the divergence it moves with the average predictor increment, so the
+  // body force is not counted twice (once in the wall pressure, once as a velocity jump).
   auto& ps = ctx.ps;
   const auto nb = ctx.nb();
   const std::size_t n = ps.nOwned;
-  auto t0 = std::chrono::steady_clock::now();
+  wallRhs_.assign(n, 0.0);
+  wallWet_.assign(n, 0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t a = 0; a < n; ++a) {
+    if (ps.kind(a) != static_cast<int>(ParticleKind::Wall)) continue;
+    double w = 0.0, s = 0.0;
+    Vec<Dim> du{};
+    nb.forEachNeighbour(a, [&](int b, const Vec<Dim>& rab, double r, const Vec<Dim>&) {
+      if (ps.kind(b) != static_cast<int>(ParticleKind::Fluid)) return;  // fluid b: read only
+      const double wab = ctx.kernel.W(r);
+      double acc = 0.0;
+      for (int d = 0; d < Dim; ++d) {
+        const double inc = ps.v(b, d) - ctx.v0(b, d);
+        du[d] += wab * inc;
+        acc += inc / ctx.dt * rab[d];
+      }
+      w += wab;
+      s += wab * ps.rho(b) * acc;
+    });
+    wallWet_[a] = w > 0.0;
+    wallRhs_[a] = w > 0.0 ? s / w : 0.0;
+    for (int d = 0; d < Dim; ++d) ps.v(a, d) = w > 0.0 ? du[d] / w : 0.0;
+  }
+}
 
-  // Right-hand side: div u* / dt.
+template <int Dim>
+void PressureProjection<Dim>::rightHandSide(StepContext<Dim>& ctx) {
+  auto& ps = ctx.ps;
+  const auto nb = ctx.nb();
+  const std::size_t n = ps.nOwned;
   if (needsL_) {
     if (L_.extent(0) != n) L_ = TensorView<Dim>("renormalisation", n);
     renormalisation<Dim>(nb, L_);
   }
   if (div_.extent(0) != n) div_ = ScalarView("div u*", n);
-  // Extrapolated walls carry the predictor's acceleration in their pressure (below), so in the
-  // divergence they move with the fluid's predictor increment u* - u^n (Shepard average):
-  // otherwise the body force would be counted twice, once as a wall-velocity jump.
-  if (extrapolateWalls_) {
-#pragma omp parallel for schedule(static)
-    for (std::size_t a = 0; a < n; ++a) {
-      if (ps.kind(a) != static_cast<int>(ParticleKind::Wall)) continue;
-      double w = 0.0;
-      Vec<Dim> du{};
-      nb.forEachNeighbour(a, [&](int b, const Vec<Dim>&, double r, const Vec<Dim>&) {
-        if (ps.kind(b) != static_cast<int>(ParticleKind::Fluid)) return;
-        const double wab = ctx.kernel.W(r);
-        w += wab;
-        for (int d = 0; d < Dim; ++d) du[d] += wab * (ps.v(b, d) - ctx.v0(b, d));
-      });
-      for (int d = 0; d < Dim; ++d) ps.v(a, d) = w > 0.0 ? du[d] / w : 0.0;
-    }
-  }
+  if (extrapolateWalls_) extrapolatedWalls(ctx);
   divergence<Dim>(nb, ps.v, divergence_, L_, div_);
-  if (extrapolateWalls_)
+  if (extrapolateWalls_)  // walls stay at rest
     for (std::size_t a = 0; a < n; ++a)
       if (ps.kind(a) == static_cast<int>(ParticleKind::Wall))
         for (int d = 0; d < Dim; ++d) ps.v(a, d) = 0.0;
-  // Wall rows: the one-sided support of the outer wall layers makes the renormalised divergence
-  // meaningless there, so walls take the plain form (or none: zero velocity inside the wall).
-  if (wallDivergence_ != WallDivergence::SameAsFluid) {
+  // Laplacian wall rows: the one-sided support of the outer wall layers makes the renormalised
+  // divergence meaningless there, so walls take the plain form (or none: zero velocity inside).
+  if (!extrapolateWalls_ && wallDivergence_ != WallDivergence::SameAsFluid) {
     if (wallDiv_.extent(0) != n) wallDiv_ = ScalarView("wall div", n);
     if (wallDivergence_ == WallDivergence::NonConservative)
       divergence<Dim>(nb, ps.v, DivergenceForm::NonConservative, L_, wallDiv_);
@@ -86,40 +123,29 @@ void PressureProjection<Dim>::apply(StepContext<Dim>& ctx) {
       if (ps.kind(a) == static_cast<int>(ParticleKind::Wall))
         div_(a) = wallDivergence_ == WallDivergence::Zero ? 0.0 : wallDiv_(a);
   }
+}
 
-  // Rows: interior unless a pressure condition (free surface) says otherwise.
+template <int Dim>
+double PressureProjection<Dim>::classifyRows(const StepContext<Dim>& ctx) {
+  const auto& ps = ctx.ps;
+  const std::size_t n = ps.nOwned;
+  // Interior unless a pressure condition (the free surface) says otherwise.
   rows_.assign(n, SurfaceRow::Interior);
   missing_.assign(n, 0.0);
+  mask_.clear();
   double K = 0.0;
   bool levelFixed = false;
-  mask_.clear();
   for (Module<Dim>* c : conditions_) {
     c->classifyRows(ctx, rows_, missing_);
     c->surfaceMask(rows_, mask_);
     K = c->fullSupportK();
     levelFixed = levelFixed || c->fixesPressureLevel();
   }
-  // Extrapolated walls (Adami et al. 2012): a wall particle with fluid in its support takes the
-  // fluid's pressure plus the hydrostatic difference; one without is at ambient pressure.
-  if (extrapolateWalls_) {
-    if (wallRhs_.size() != n) wallRhs_.assign(n, 0.0);
-#pragma omp parallel for schedule(static)
-    for (std::size_t a = 0; a < n; ++a) {
-      if (ps.kind(a) != static_cast<int>(ParticleKind::Wall)) continue;
-      double w = 0.0, s = 0.0;
-      nb.forEachNeighbour(a, [&](int b, const Vec<Dim>& rab, double r, const Vec<Dim>&) {
-        if (ps.kind(b) != static_cast<int>(ParticleKind::Fluid)) return;
-        const double wab = ctx.kernel.W(r);
-        w += wab;
-        // The fluid's predictor acceleration (u* - u^n) / dt (gravity, viscosity) replaces g.
-        double acc = 0.0;
-        for (int d = 0; d < Dim; ++d) acc += (ps.v(b, d) - ctx.v0(b, d)) / ctx.dt * rab[d];
-        s += wab * ps.rho(b) * acc;
-      });
-      rows_[a] = w > 0.0 ? SurfaceRow::Extrapolated : SurfaceRow::Dirichlet;
-      wallRhs_[a] = w > 0.0 ? s / w : 0.0;
-    }
-  }
+  // Extrapolated walls: wet ones follow the fluid, dry ones are at ambient pressure.
+  if (extrapolateWalls_)
+    for (std::size_t a = 0; a < n; ++a)
+      if (ps.kind(a) == static_cast<int>(ParticleKind::Wall))
+        rows_[a] = wallWet_[a] ? SurfaceRow::Extrapolated : SurfaceRow::Dirichlet;
   // Without a free surface (closed or periodic boxes) the PPE fixes p only up to a constant:
   // pin the first fluid particle to p = 0.
   if (!levelFixed)
@@ -128,35 +154,25 @@ void PressureProjection<Dim>::apply(StepContext<Dim>& ctx) {
         rows_[a] = SurfaceRow::Dirichlet;
         break;
       }
+  return K;
+}
 
-  buildPressureGraph(ctx.list, system_);
-  assemblePressureMatrix<Dim>(nb, rows_, K, system_, etaOverH_, &missing_);
-  setPressureRhs(div_, ctx.dt, rows_, system_);
-  if (extrapolateWalls_)
-    for (std::size_t a = 0; a < n; ++a)
-      if (rows_[a] == SurfaceRow::Extrapolated) system_.rhs(a) = wallRhs_[a];
-  ctx.timings.assembly += since(t0);
-
-  const SolveReport report = solver_.solve(system_, ps.gid, ps.p);
-  ctx.timings.precond += report.tPrecond;
-  ctx.timings.solve += report.tSolve;
-  ctx.ppeIterations = report.iterations;
-  ctx.ppeResidual = report.relativeResidual;
-
-  // Correction: u^{n+1} = u* - dt grad p / rho (fluid only: walls stay at rest).
-  t0 = std::chrono::steady_clock::now();
+template <int Dim>
+void PressureProjection<Dim>::correctVelocity(StepContext<Dim>& ctx) {
+  // u^{n+1} = u* - dt grad p / rho on fluid particles (walls stay at rest).
+  auto& ps = ctx.ps;
+  const std::size_t n = ps.nOwned;
   if (gradP_.extent(0) != n) gradP_ = VectorView<Dim>("grad p", n);
   // A wall cannot pull the fluid: negative wall pressure (the fluid leaving the wall) is clipped.
   if (clampWallSuction_)
     for (std::size_t a = 0; a < n; ++a)
       if (ps.kind(a) == static_cast<int>(ParticleKind::Wall)) ps.p(a) = std::max(0.0, ps.p(a));
-  gradient<Dim>(nb, ps.p, bulkGradient_, surfaceGradient_, mask_, L_, gradP_);
+  gradient<Dim>(ctx.nb(), ps.p, bulkGradient_, surfaceGradient_, mask_, L_, gradP_);
   const double dt = ctx.dt;
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a)
     if (ps.kind(a) == static_cast<int>(ParticleKind::Fluid))
       for (int d = 0; d < Dim; ++d) ps.v(a, d) -= dt * gradP_(a, d) / ps.rho(a);
-  ctx.timings.other += since(t0);
 }
 
 template class PressureProjection<2>;
