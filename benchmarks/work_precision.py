@@ -158,7 +158,8 @@ def measures():
 
 def write_md(rows, path, args, started):
     lines = ["# Work-precision study", "",
-             f"`benchmarks/work_precision.py{' --quick' if args.quick else ''}`, {time.strftime('%Y-%m-%d %H:%M', started)}, "
+             f"`benchmarks/work_precision.py{' --quick' if args.quick else ''}`, {time.strftime('%Y-%m-%d %H:%M', started)}"
+             f"{' (--reuse: re-scored runs made earlier)' if getattr(args, 'reuse', False) else ''}, "
              f"binary `{args.plunge}`, {os.cpu_count()} cores. Error = the case's compare.py measure at "
              "the final snapshot (drop: semi-major axis (i), centre-pressure error in its own column; "
              "Taylor-Green: decay rate; dam break: mean deviation of the front from Koshizuka & Oka). "

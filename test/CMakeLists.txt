@@ -54,9 +54,12 @@ set_tests_properties(check:include-override PROPERTIES LABELS params
   PASS_REGULAR_EXPRESSION "Preconditioner Package = MueLu")
 
 # Verification cases run in full with their comparison script (targets in each compare.py).
-add_test(NAME verify:elliptical_drop
-  COMMAND sh -c "$<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/elliptical_drop/scene.xml --output ${CMAKE_CURRENT_BINARY_DIR}/verify-drop > ${CMAKE_CURRENT_BINARY_DIR}/verify-drop.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/elliptical_drop/compare.py ${CMAKE_CURRENT_BINARY_DIR}/verify-drop")
-set_tests_properties(verify:elliptical_drop PROPERTIES LABELS verification TIMEOUT 600)
+foreach(case elliptical_drop taylor_green poiseuille)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/verify-${case})
+  add_test(NAME verify:${case}
+    COMMAND sh -c "$<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/${case}/scene.xml --output ${dir} > ${dir}.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/${case}/compare.py ${dir} --plot ${dir}.png")
+  set_tests_properties(verify:${case} PROPERTIES LABELS verification TIMEOUT 900)
+endforeach()
 
 # Checkpoint/restart: exact round trip, restart equality, refused checkpoints (GoogleTest) ...
 plunge_unit_test(test_checkpoint unit SOURCES CheckpointTest.cpp LIBS plunge_run)
