@@ -105,7 +105,11 @@ int dispatch(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Tpetra::ScopeGuard scope(&argc, &argv);
+  // MPI and Kokkos see only the program name: Kokkos would otherwise take plunge's own
+  // --threads for its option and abort.
+  int mpiArgc = 1;
+  char** mpiArgv = argv;
+  Tpetra::ScopeGuard scope(&mpiArgc, &mpiArgv);
   try {
     return dispatch(parse(argc, argv));
   } catch (const plunge::InputError& e) {

@@ -37,6 +37,10 @@ add_test(NAME check:bad-override-fails
           --set "Kernel/Smoothing Length Factor=9")
 set_tests_properties(check:bad-override-fails PROPERTIES LABELS params
   PASS_REGULAR_EXPRESSION "Kernel/Smoothing Length Factor")
+add_test(NAME run:threads-option
+  COMMAND plunge run ${PROJECT_SOURCE_DIR}/examples/taylor_green/scene.xml --threads 1
+          --output ${CMAKE_CURRENT_BINARY_DIR}/run-threads --set "Time Stepping/Maximum Steps=2")
+set_tests_properties(run:threads-option PROPERTIES LABELS regression PASS_REGULAR_EXPRESSION "1 threads")
 add_test(NAME plunge:help COMMAND plunge --help)
 set_tests_properties(plunge:help PROPERTIES LABELS params PASS_REGULAR_EXPRESSION "Full Support Value")
 plunge_unit_test(test_simulation unit SOURCES SimulationTest.cpp LIBS plunge_scene plunge_snapshot)
