@@ -4,6 +4,7 @@ RK4 integrator and a PASS/FAIL line printer. Only numpy, h5py and the standard l
 import glob
 import os
 import re
+import sys
 import xml.etree.ElementTree as ET
 
 import h5py
@@ -212,3 +213,11 @@ def grab_float(pattern, text, default=float("nan")):
         return float(m.group(1))
     except ValueError:
         return default
+
+
+def finish(fig, png, ok):
+    """Saves the comparison plot, says where, and exits 0 if every target was met, 1 otherwise."""
+    fig.tight_layout()
+    fig.savefig(png)
+    print(f"plot: {png}")
+    sys.exit(0 if ok else 1)

@@ -94,11 +94,7 @@ def main():
     ax.set_title(f"Dam break surge front: mean dev. from K&O {100 * ko_mean:.1f} %")
     ax.grid(alpha=0.3)
     ax.legend()
-    fig.tight_layout()
-    png = args.plot or os.path.join(args.dir, "dam_break_compare.png")
-    fig.savefig(png)
-    print(f"plot: {png}")
-    sys.exit(0 if ok else 1)
+    vc.finish(fig, args.plot or os.path.join(args.dir, "dam_break_compare.png"), ok)
 
 
 if __name__ == "__main__":

@@ -113,11 +113,7 @@ def main():
     a2.set_ylabel("centre pressure [Pa]")
     a2.legend()
     a2.grid(alpha=0.3)
-    fig.tight_layout()
-    png = args.plot or os.path.join(args.dir, "elliptical_drop_compare.png")
-    fig.savefig(png)
-    print(f"plot: {png}")
-    sys.exit(0 if ok else 1)
+    vc.finish(fig, args.plot or os.path.join(args.dir, "elliptical_drop_compare.png"), ok)
 
 
 if __name__ == "__main__":

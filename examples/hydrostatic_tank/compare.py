@@ -85,11 +85,7 @@ def main():
     a2.set_ylabel("max speed [m/s]")
     a2.legend()
     a2.grid(alpha=0.3)
-    fig.tight_layout()
-    png = args.plot or os.path.join(args.dir, "hydrostatic_tank_compare.png")
-    fig.savefig(png)
-    print(f"plot: {png}")
-    sys.exit(0 if ok else 1)
+    vc.finish(fig, args.plot or os.path.join(args.dir, "hydrostatic_tank_compare.png"), ok)
 
 
 if __name__ == "__main__":

@@ -130,11 +130,7 @@ def main():
     a3.set_title(f"max rel. error {100 * max_rel:.2f} %")
     a3.legend()
     a3.grid(alpha=0.3)
-    fig.tight_layout()
-    png = args.plot or os.path.join(args.dir, "poiseuille_compare.png")
-    fig.savefig(png)
-    print(f"plot: {png}")
-    sys.exit(0 if ok else 1)
+    vc.finish(fig, args.plot or os.path.join(args.dir, "poiseuille_compare.png"), ok)
 
 
 if __name__ == "__main__":

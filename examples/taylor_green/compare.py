@@ -104,11 +104,7 @@ def main():
     a2.set_ylabel(r"L1 velocity error $\Sigma|u-u_{ex}| / \Sigma|u_{ex}|$ [%]")
     a2.set_title(f"dx = {dx:g}: final L1 error {100 * l1[-1]:.2f} %")
     a2.grid(alpha=0.3)
-    fig.tight_layout()
-    png = args.plot or os.path.join(args.dir, "taylor_green_compare.png")
-    fig.savefig(png)
-    print(f"plot: {png}")
-    sys.exit(0 if ok else 1)
+    vc.finish(fig, args.plot or os.path.join(args.dir, "taylor_green_compare.png"), ok)
 
 
 if __name__ == "__main__":
