@@ -1,6 +1,7 @@
 #include "core/Geometry.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace plunge {
@@ -34,8 +35,12 @@ std::array<long, Dim> cellsAcross(const Vec<Dim>& lo, const Vec<Dim>& hi, double
   for (int d = 0; d < Dim; ++d) {
     if (!(hi[d] > lo[d])) throw std::invalid_argument("box has hi <= lo on some axis");
     n[d] = std::lround((hi[d] - lo[d]) / dx);
-    if (std::abs(n[d] * dx - (hi[d] - lo[d])) > 1e-6 * dx)
-      throw std::invalid_argument("box edge length is not a whole number of particle spacings");
+    if (std::abs(n[d] * dx - (hi[d] - lo[d])) > 1e-6 * dx) {
+      std::ostringstream msg;
+      msg << "box edge along " << "xyz"[d] << " is " << hi[d] - lo[d] << " long, " << (hi[d] - lo[d]) / dx
+          << " particle spacings of dx = " << dx << ": it must be a whole number";
+      throw std::invalid_argument(msg.str());
+    }
   }
   return n;
 }

@@ -5,6 +5,7 @@
 #include "io/ParameterTools.hpp"
 #include "io/Run.hpp"
 #include "io/Scene.hpp"
+#include "physics/Simulation.hpp"
 
 #include <Tpetra_Core.hpp>
 
@@ -68,6 +69,18 @@ Args parse(int argc, char** argv) {
   return a;
 }
 
+template <int Dim>
+std::string particleSummary(const Teuchos::ParameterList& scene) {
+  try {
+    const plunge::Simulation<Dim> sim(scene);
+    const auto& ps = sim.particles();
+    return std::to_string(ps.size()) + " particles (" + std::to_string(ps.count(plunge::ParticleKind::Fluid)) +
+           " fluid, " + std::to_string(ps.count(plunge::ParticleKind::Wall)) + " wall)";
+  } catch (const std::invalid_argument& e) {
+    throw plunge::InputError(std::string("scene geometry: ") + e.what());
+  }
+}
+
 // A file whose root list is named like a scene sublist ("Linear Solver", ...) is a preset.
 bool isSublistFile(const std::string& path) {
   const auto list = plunge::readParameterFile(path, {plunge::parameterListsDirectory()});
@@ -82,8 +95,12 @@ int check(const Args& a) {
     return 0;
   }
   const auto scene = plunge::loadScene(a.file, a.overrides);
-  std::cout << a.file << ": valid " << scene.dimension << "D scene\n";
+  // Build the particles too: geometry errors (a box that is not a whole number of spacings, a
+  // block outside the domain) show here rather than at the start of a run.
+  const std::string particles = scene.dimension == 3 ? particleSummary<3>(*scene.params)
+                                                      : particleSummary<2>(*scene.params);
   plunge::printWithDocs(*scene.params, std::cout);
+  std::cout << a.file << ": valid " << scene.dimension << "D scene, " << particles << "\n";
   return 0;
 }
 

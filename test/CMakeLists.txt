@@ -133,3 +133,7 @@ else()
   message(STATUS "pvpython not found: the ParaView XDMF test is skipped (apt-get install paraview to run it)")
 endif()
 plunge_unit_test(test_pressure_system unit SOURCES PressureSystemTest.cpp LIBS plunge_physics)
+add_test(NAME check:geometry-error-fails
+  COMMAND plunge check ${PROJECT_SOURCE_DIR}/examples/dam_break/scene.xml --set "Geometry/Particle Spacing=0.0025")
+set_tests_properties(check:geometry-error-fails PROPERTIES LABELS params
+  PASS_REGULAR_EXPRESSION "Geometry/Blocks/Column: box edge along x is 0.146 long")
