@@ -1,6 +1,7 @@
 // Scene parameter reading (with includes), command-line overrides, validation and the input reference.
 #include "io/ParameterTools.hpp"
 
+#include <Teuchos_Array.hpp>
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 #include <Teuchos_FileInputSource.hpp>
 #include <Teuchos_XMLParameterListHelpers.hpp>
@@ -155,6 +156,12 @@ std::string formatDouble(double value) {
 std::string formatValue(const any& value) {
   if (value.type() == typeid(double)) return formatDouble(Teuchos::any_cast<double>(value));
   if (value.type() == typeid(bool)) return Teuchos::any_cast<bool>(value) ? "true" : "false";
+  if (value.type() == typeid(Teuchos::Array<double>)) {  // "{0, -9.81}", as a user writes it
+    std::string text = "{";
+    for (const double x : Teuchos::any_cast<Teuchos::Array<double>>(value))
+      text += (text.size() > 1 ? ", " : "") + formatDouble(x);
+    return text + "}";
+  }
   std::ostringstream os;
   os << value;
   return os.str();
