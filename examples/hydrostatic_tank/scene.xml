@@ -42,7 +42,7 @@
     <Parameter name="Surface Gradient Form" type="string" value="Symmetric"/>
   </ParameterList>
   <ParameterList name="Time Stepping">
-    <Parameter name="End Time" type="double" value="4.0"/>
+    <Parameter name="End Time" type="double" value="40.0"/>
     <Parameter name="Mode" type="string" value="Adaptive"/>
     <Parameter name="Maximum Time Step" type="double" value="2.0e-3"/>
   </ParameterList>
@@ -51,6 +51,6 @@
   </ParameterList>
   <ParameterList name="Output">
     <Parameter name="Directory" type="string" value="output/hydrostatic_tank"/>
-    <Parameter name="Snapshot Interval" type="double" value="0.5"/>
+    <Parameter name="Snapshot Interval" type="double" value="2.0"/>
   </ParameterList>
 </ParameterList>
