@@ -5,23 +5,16 @@ speed, walls grey, bodies dark. Usage:
     render.py SNAPSHOT.h5 [--field ...] [--out FILE.png]
 """
 import argparse
-import glob
 import os
 import sys
 
-import h5py
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-
-def load(path):
-    with h5py.File(path, "r") as f:
-        d = {k: f[k][...] for k in f.keys()}
-        d["time"] = float(f.attrs["time"])
-        d["step"] = int(f.attrs["step"])
-    return d
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from validation_common import load_snapshot as load, snapshot_paths  # noqa: E402
 
 
 def render(path, png, field, limits=None, vmax=None):
@@ -64,9 +57,7 @@ def main():
     if os.path.isfile(a.path):
         render(a.path, a.out or os.path.splitext(a.path)[0] + ".png", a.field)
         return
-    files = sorted(glob.glob(os.path.join(a.path, "particles_*.h5")))
-    if not files:
-        sys.exit(f"{a.path}: no particles_*.h5 snapshots")
+    files = snapshot_paths(a.path)
     out = a.out or os.path.join(a.path, "frames")
     os.makedirs(out, exist_ok=True)
     # One frame size for the whole sequence: the domain the particles ever visit.
