@@ -137,3 +137,7 @@ add_test(NAME check:geometry-error-fails
   COMMAND plunge check ${PROJECT_SOURCE_DIR}/examples/dam_break/scene.xml --set "Geometry/Particle Spacing=0.0025")
 set_tests_properties(check:geometry-error-fails PROPERTIES LABELS params
   PASS_REGULAR_EXPRESSION "Geometry/Blocks/Column: box edge along x is 0.146 long")
+# The 3D step end to end: a small tank under gravity for 0.1 s (100 steps).
+add_test(NAME run:tank3d
+  COMMAND plunge run ${CMAKE_CURRENT_SOURCE_DIR}/data/tank3d.xml --output ${CMAKE_CURRENT_BINARY_DIR}/run-tank3d)
+set_tests_properties(run:tank3d PROPERTIES LABELS regression PASS_REGULAR_EXPRESSION "\\(3D\\), 4108 particles.*run finished: 100 steps")
