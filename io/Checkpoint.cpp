@@ -130,15 +130,7 @@ Handle openForReading(const std::string& path) {
 }
 
 void readAttribute(hid_t file, const std::string& path, const char* name, hid_t memType, void* value) {
-  const std::string what = std::string("attribute '") + name + "'";
-  if (H5Aexists(file, name) <= 0) fail("readCheckpoint", path, "finding " + what);
-  Handle attr(H5Aopen(file, name, H5P_DEFAULT), H5Aclose);
-  if (!attr.valid()) fail("readCheckpoint", path, "opening " + what);
-  // Exactly one element, or H5Aread would overrun `value`.
-  Handle space(H5Aget_space(attr.get()), H5Sclose);
-  if (!space.valid() || H5Sget_simple_extent_npoints(space.get()) != 1)
-    fail("readCheckpoint", path, "checking the shape of " + what);
-  if (H5Aread(attr.get(), memType, value) < 0) fail("readCheckpoint", path, "reading " + what);
+  readScalarAttribute("readCheckpoint", file, path, name, memType, value);
 }
 
 std::string readFormat(hid_t file, const std::string& path) {

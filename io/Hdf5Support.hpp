@@ -70,4 +70,19 @@ inline std::string hdf5ErrorDetail() {
   throw std::runtime_error(msg);
 }
 
+// Reads a one-element attribute `name` of `object` into `value`; `function` and `path` name the
+// caller and the file in the error.
+inline void readScalarAttribute(const char* function, hid_t object, const std::string& path, const char* name,
+                                hid_t memType, void* value) {
+  const std::string what = std::string("attribute '") + name + "'";
+  if (H5Aexists(object, name) <= 0) fail(function, path, "finding " + what);
+  Handle attr(H5Aopen(object, name, H5P_DEFAULT), H5Aclose);
+  if (!attr.valid()) fail(function, path, "opening " + what);
+  // Exactly one element, or H5Aread would overrun `value`.
+  Handle space(H5Aget_space(attr.get()), H5Sclose);
+  if (!space.valid() || H5Sget_simple_extent_npoints(space.get()) != 1)
+    fail(function, path, "checking the shape of " + what);
+  if (H5Aread(attr.get(), memType, value) < 0) fail(function, path, "reading " + what);
+}
+
 }  // namespace plunge::hdf5

@@ -135,15 +135,7 @@ struct Reader {
   }
 
   void attribute(const char* name, hid_t memType, void* value) const {
-    const std::string what = std::string("attribute '") + name + "'";
-    if (H5Aexists(file, name) <= 0) fail("readSnapshot", path, "finding " + what);
-    Handle attr(H5Aopen(file, name, H5P_DEFAULT), H5Aclose);
-    if (!attr.valid()) fail("readSnapshot", path, "opening " + what);
-    // Exactly one element, or H5Aread would overrun `value`.
-    Handle space(H5Aget_space(attr.get()), H5Sclose);
-    if (!space.valid() || H5Sget_simple_extent_npoints(space.get()) != 1)
-      fail("readSnapshot", path, "checking the shape of " + what);
-    if (H5Aread(attr.get(), memType, value) < 0) fail("readSnapshot", path, "reading " + what);
+    readScalarAttribute("readSnapshot", file, path, name, memType, value);
   }
 };
 
