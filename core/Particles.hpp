@@ -15,6 +15,10 @@ namespace plunge {
 
 enum class ParticleKind : int { Fluid = 0, Wall = 1, Body = 2 };
 
+// Walls and bodies are solids: they take part in the PPE with a prescribed (wall: zero, body:
+// rigid) velocity, count as present support at the free surface and are never corrected.
+inline bool isSolid(ParticleKind k) { return k != ParticleKind::Fluid; }
+
 const char* toString(ParticleKind kind);
 
 template <int Dim>
@@ -32,6 +36,7 @@ struct ParticleSet {
   std::size_t size() const { return x.extent(0); }
   double volume(std::size_t i) const { return mass(i) / rho(i); }
   ParticleKind kindOf(std::size_t i) const { return static_cast<ParticleKind>(kind(i)); }
+  bool solid(std::size_t i) const { return kind(i) != static_cast<int>(ParticleKind::Fluid); }
 
   // Allocates n particles, all owned, zero-initialised.
   void allocate(std::size_t n);

@@ -28,6 +28,21 @@ Handle stringType(std::size_t size) {
   return type;
 }
 
+// /bodies/state: one row per body: centre of mass (3), velocity (3), angular velocity (3),
+// orientation quaternion w x y z (4).
+const hsize_t kBodyStateColumns = 13;
+
+template <int Dim>
+std::vector<double> bodyState(const RigidBodies<Dim>& bodies) {
+  std::vector<double> s;
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const auto& b = bodies[i];
+    for (const auto* v : {&b.X, &b.V, &b.Omega}) s.insert(s.end(), v->begin(), v->end());
+    s.insert(s.end(), {b.q.w, b.q.x, b.q.y, b.q.z});
+  }
+  return s;
+}
+
 // ---- writing -------------------------------------------------------------------------------------
 
 struct Writer {
@@ -115,6 +130,14 @@ void writeFile(const std::string& tmpPath, const std::string& path, const Simula
   w.dataset(g, "gid", H5T_STD_I64LE, H5T_NATIVE_LLONG, ps.gid.data(), rows, 0);
   group.close();
 
+  const auto& bodies = sim.bodies();
+  if (!bodies.empty()) {
+    Handle bg(H5Gcreate2(root, "bodies", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    if (!bg.valid()) fail("writeCheckpoint", path, "creating group '/bodies'");
+    const std::vector<double> state = bodyState(bodies);
+    w.dataset(bg.get(), "state", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, state.data(), bodies.size(), kBodyStateColumns);
+  }
+
   if (file.close() < 0) fail("writeCheckpoint", path, "closing temporary file '" + tmpPath + "'");
 }
 
@@ -164,10 +187,10 @@ CheckpointInfo readInfo(hid_t file, const std::string& path) {
   return info;
 }
 
-// Reads /particles/<name> into `out`: n values (cols == 0) or n x cols, of type class `typeClass`.
+// Reads /GROUP/<name> into `out`: n values (cols == 0) or n x cols, of type class `typeClass`.
 void readDataset(hid_t group, const std::string& path, const char* name, hid_t memType,
-                 H5T_class_t typeClass, std::size_t n, int cols, void* out) {
-  const std::string what = std::string("dataset '/particles/") + name + "'";
+                 H5T_class_t typeClass, std::size_t n, int cols, void* out, const char* groupName = "particles") {
+  const std::string what = std::string("dataset '/") + groupName + "/" + name + "'";
   if (H5Lexists(group, name, H5P_DEFAULT) <= 0) fail("readCheckpoint", path, "finding " + what);
   hsize_t rows = 0;
   Handle set = openDataset("readCheckpoint", group, path, name, what, typeClass, cols, rows);
@@ -236,6 +259,17 @@ void readCheckpoint(const std::string& path, Simulation<Dim>& sim) {
   readDataset(g, path, "kind", H5T_NATIVE_INT, H5T_INTEGER, n, 0, in.kind.data());
   readDataset(g, path, "body", H5T_NATIVE_INT, H5T_INTEGER, n, 0, in.body.data());
   readDataset(g, path, "gid", H5T_NATIVE_LLONG, H5T_INTEGER, n, 0, in.gid.data());
+  auto& bodies = sim.bodies();
+  std::vector<double> state(bodies.size() * kBodyStateColumns);
+  if (!bodies.empty()) {
+    if (H5Lexists(file.get(), "bodies", H5P_DEFAULT) <= 0)
+      throw std::runtime_error("readCheckpoint: '" + path + "' holds no rigid-body state (/bodies), but the scene has " +
+                               std::to_string(bodies.size()) + " bodies");
+    Handle bg(H5Gopen2(file.get(), "bodies", H5P_DEFAULT), H5Gclose);
+    if (!bg.valid()) fail("readCheckpoint", path, "opening group '/bodies'");
+    readDataset(bg.get(), path, "state", H5T_NATIVE_DOUBLE, H5T_FLOAT, bodies.size(), kBodyStateColumns,
+                state.data(), "bodies");
+  }
 
   // Copy into the simulation's own views: its work arrays were sized for them.
   Kokkos::deep_copy(ps.x, in.x);
@@ -246,6 +280,16 @@ void readCheckpoint(const std::string& path, Simulation<Dim>& sim) {
   Kokkos::deep_copy(ps.kind, in.kind);
   Kokkos::deep_copy(ps.body, in.body);
   Kokkos::deep_copy(ps.gid, in.gid);
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const double* r = state.data() + i * kBodyStateColumns;
+    auto& b = bodies[i];
+    for (int d = 0; d < 3; ++d) {
+      b.X[d] = r[d];
+      b.V[d] = r[3 + d];
+      b.Omega[d] = r[6 + d];
+    }
+    b.q = {r[9], r[10], r[11], r[12]};
+  }
   sim.setClock(info.time, info.step);
 }
 

@@ -99,10 +99,10 @@ std::vector<XdmfEntry> existingSeries(const fs::path& dir, long long step) {
   return series;
 }
 
-// diagnostics.csv: a fresh run starts it with the header; a restart appends to it, first dropping
-// the rows past the checkpoint's step (from a run killed after its last checkpoint) and a cut-off
-// last line, so every step appears once.
-std::ofstream openDiagnostics(const fs::path& file, bool restart, long long step) {
+// A per-step CSV (diagnostics.csv, bodies.csv): a fresh run starts it with the header; a restart
+// appends to it, first dropping the rows past the checkpoint's step (from a run killed after its
+// last checkpoint) and a cut-off last line, so every step appears once.
+std::ofstream openStepCsv(const fs::path& file, const std::string& header, bool restart, long long step) {
   if (restart && fs::exists(file)) {
     std::ifstream in(file);
     std::stringstream text;
@@ -124,15 +124,49 @@ std::ofstream openDiagnostics(const fs::path& file, bool restart, long long step
       std::ofstream rewritten(tmp, std::ios::trunc);
       rewritten << kept;
       rewritten.close();
-      if (!rewritten) throw std::runtime_error("'" + tmp.string() + "': writing the trimmed diagnostics failed");
+      if (!rewritten) throw std::runtime_error("'" + tmp.string() + "': writing the trimmed " + file.filename().string() + " failed");
       fs::rename(tmp, file);
     }
     return std::ofstream(file, std::ios::app);
   }
   std::ofstream csv(file, std::ios::trunc);
-  csv << "step,time,dt,ppe_iterations,ppe_residual,max_speed,fluid_ke,fluid_pe,volume,"
-         "t_neighbours,t_assembly,t_precond,t_solve,t_other\n";
+  csv << header << "\n";
   return csv;
+}
+
+const char* const kDiagnosticsHeader =
+    "step,time,dt,ppe_iterations,ppe_residual,max_speed,fluid_ke,fluid_pe,volume,"
+    "t_neighbours,t_assembly,t_precond,t_solve,t_other,body_ke,body_pe,total_energy";
+
+// bodies.csv: one row per body per step. In 2D z, vz, wx, wy, fz, tx, ty are 0 and forces,
+// torques and energies are per metre of depth; p_probe is the lowest surface point's probe,
+// p_probe_1... the block's further Probes (empty where a body has fewer).
+template <int Dim>
+std::string bodiesHeader(const RigidBodies<Dim>& bodies) {
+  std::size_t extra = 0;
+  for (std::size_t i = 0; i < bodies.size(); ++i) extra = std::max(extra, bodies[i].spec.probes.size() - 1);
+  std::string h = "step,time,body,x,y,z,vx,vy,vz,wx,wy,wz,ke_trans,ke_rot,fx,fy,fz,tx,ty,tz,p_probe,"
+                  "angle,qw,qx,qy,qz,pe";
+  for (std::size_t j = 1; j <= extra; ++j) h += ",p_probe_" + std::to_string(j);
+  return h;
+}
+
+template <int Dim>
+void writeBodyRows(std::ostream& csv, const Simulation<Dim>& sim) {
+  const auto& bodies = sim.bodies();
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const auto& b = bodies[i];
+    csv << sim.stepCount() << ',' << sim.time() << ',' << i;
+    for (const auto* v : {&b.X, &b.V, &b.Omega})
+      for (int d = 0; d < 3; ++d) csv << ',' << (*v)[d];
+    csv << ',' << b.translationalEnergy() << ',' << b.rotationalEnergy();
+    for (const auto* v : {&b.force, &b.torque})
+      for (int d = 0; d < 3; ++d) csv << ',' << (*v)[d];
+    csv << ',' << b.probePressure[0] << ',' << b.q.angleZ() << ',' << b.q.w << ',' << b.q.x << ',' << b.q.y << ','
+        << b.q.z << ',' << b.potentialEnergy(bodies.gravity());
+    for (std::size_t j = 1; j < b.probePressure.size(); ++j) csv << ',' << b.probePressure[j];
+    csv << '\n';
+  }
 }
 
 // SIGINT/SIGTERM ask the run to stop after the current step. The handler only records the signal
@@ -238,7 +272,9 @@ int run(const SceneInput& scene, const RunOptions& options) {
             << ps.count(ParticleKind::Body) << " body; " << omp_get_max_threads() << " threads\n";
   std::cout << "modules:";
   for (const auto& m : sim.composedModules()) std::cout << " [" << m << "]";
-  std::cout << "\npressure solver: " << sim.solverDescription() << "\noutput: " << dir.string() << "\n";
+  std::cout << "\npressure solver: " << sim.solverDescription() << "\n";
+  for (std::size_t i = 0; i < sim.bodies().size(); ++i) std::cout << describe(sim.bodies()[i]) << "\n";
+  std::cout << "output: " << dir.string() << "\n";
   const bool restart = !options.restartFile.empty();
   if (restart) {
     readCheckpoint(options.restartFile, sim);
@@ -246,8 +282,13 @@ int run(const SceneInput& scene, const RunOptions& options) {
               << " s\n";
   }
 
-  std::ofstream csv = openDiagnostics(dir / "diagnostics.csv", restart, sim.stepCount());
+  std::ofstream csv = openStepCsv(dir / "diagnostics.csv", kDiagnosticsHeader, restart, sim.stepCount());
   csv << std::setprecision(10);
+  std::ofstream bodiesCsv;
+  if (!sim.bodies().empty()) {
+    bodiesCsv = openStepCsv(dir / "bodies.csv", bodiesHeader(sim.bodies()), restart, sim.stepCount());
+    bodiesCsv << std::setprecision(10);
+  }
   const double snapInterval = out.get<double>("Snapshot Interval");
   const int snapEvery = out.get<int>("Snapshot Every Steps");
   // Snapshot times are interval, 2 interval, ... summed from t = 0 as the run proceeds, so a restart
@@ -268,7 +309,8 @@ int run(const SceneInput& scene, const RunOptions& options) {
   long long checkpointStep = -1;  // the step this run last wrote a checkpoint at
   auto checkpoint = [&] {
     if (checkpointStep == sim.stepCount()) return;
-    csv.flush();  // diagnostics.csv reaches at least as far as the checkpoint
+    csv.flush();  // diagnostics.csv (and bodies.csv) reach at least as far as the checkpoint
+    if (bodiesCsv.is_open()) bodiesCsv.flush();
     writeCheckpoint(checkpointPath.string(), sim, p);
     checkpointStep = sim.stepCount();
   };
@@ -288,7 +330,9 @@ int run(const SceneInput& scene, const RunOptions& options) {
       csv << d.step << ',' << d.time << ',' << d.dt << ',' << d.ppeIterations << ',' << d.ppeResidual << ','
           << d.maxSpeed << ',' << d.fluidKE << ',' << d.fluidPE << ',' << d.volume << ',' << d.timings.neighbours
           << ',' << d.timings.assembly << ',' << d.timings.precond << ',' << d.timings.solve << ','
-          << d.timings.other << '\n';
+          << d.timings.other << ',' << d.bodyKE << ',' << d.bodyPE << ',' << d.fluidKE + d.fluidPE + d.bodyKE + d.bodyPE
+          << '\n';
+      if (bodiesCsv.is_open()) writeBodyRows(bodiesCsv, sim);
       total.neighbours += d.timings.neighbours;
       total.assembly += d.timings.assembly;
       total.precond += d.timings.precond;
@@ -312,6 +356,7 @@ int run(const SceneInput& scene, const RunOptions& options) {
   } catch (const std::exception& e) {
     progress.finish();
     csv.flush();
+    if (bodiesCsv.is_open()) bodiesCsv.flush();
     std::cerr << "plunge: run failed at " << e.what() << "\n";
     writeParticles(dir, sim, fields, series);  // the last good state (the step restored it)
     std::cerr << "plunge: last good state written to " << (dir / snapshotFileName(sim.stepCount())).string()

@@ -71,10 +71,45 @@ RCP<const ParameterList> blockValidParameters(int dim) {
       return a;
     };
     auto b = rcp(new ParameterList("Block"));
-    b->set("Kind", "Fluid", "Fluid: fill the shape with fluid; Wall: layers of wall particles around a box",
-           oneOf({"Fluid", "Wall"}));
+    b->set("Kind", "Fluid",
+           "Fluid: fill the shape with fluid; Wall: layers of wall particles around a box; Body: a rigid body "
+           "of the shape, made of particles, moved as a whole by the fluid's force (it displaces the fluid "
+           "where they overlap)",
+           oneOf({"Fluid", "Wall", "Body"}));
     b->set("Shape", "Box", "Box (Lower/Upper Corner) or Ellipsoid (Centre/Semi-Axes: ellipse in 2D)",
            oneOf({"Box", "Ellipsoid"}));
+    auto list = [](std::initializer_list<double> v) { return Array<double>(v.begin(), v.end()); };
+    b->set("Density", 1000.0, "Body: density of the body's material [kg/m^3] (its mass = density x the particles' volume)",
+           atLeast(1e-6));
+    b->set("Initial Angular Velocity", dim == 2 ? list({0.0}) : list({0.0, 0.0, 0.0}),
+           "Body: angular velocity at t = 0 [rad/s]: {omega} in 2D (counter-clockwise positive), "
+           "{wx, wy, wz} in 3D");
+    b->set("Orientation", dim == 2 ? list({0.0}) : list({0.0, 0.0, 1.0, 0.0}),
+           "Body: rotation of the shape from its axes [degrees]: {angle} of the first semi-axis from x in 2D, "
+           "{axis x, axis y, axis z, angle} in 3D (the shape's Lower/Upper Corner or Semi-Axes are before it)");
+    b->set("Motion", "Free",
+           "Body: Free (moved by the fluid's force, gravity and contacts) or Prescribed (keeps its Initial "
+           "Velocity and Initial Angular Velocity, e.g. entry at constant speed; the force is still measured)",
+           oneOf({"Free", "Prescribed"}));
+    b->set("Fixed Degrees Of Freedom", "",
+           "Body: velocity components held at their initial value, from: x y rotation (2D), x y z rx ry rz "
+           "rotation (3D); e.g. \"x rotation\" lets a body move only vertically");
+    b->set("Layout", "Lattice",
+           "Body: its particles from the scene's lattice inside the shape (Lattice: staircase surface) or "
+           "Conforming: layers that follow the surface at the particle spacing, the interior from the lattice "
+           "(2D; a box's is its lattice fitted to its edges)",
+           oneOf({"Lattice", "Conforming"}));
+    b->set("Conforming Layers", 0,
+           "Body, Layout = Conforming: number of surface-following layers (0: as many as the kernel support "
+           "reaches, plus one)",
+           intRange(0, 100));
+    b->set("Viscosity Factor", 1.0,
+           "Body: its particles' viscosity in the viscous term, as a multiple of the fluid's (the paper gives "
+           "body particles a high viscosity so that a spinning body drags the water)",
+           atLeast(0.0));
+    b->set("Probes", Array<double>(),
+           "Body: further pressure probes, points in the body's frame about the shape's centre, flattened "
+           "({x1, y1, x2, y2, ...}); the first probe, always there, is the lowest surface point at t = 0");
     b->set("Lower Corner", vec(0.0, 0.0), "Box: lower corner [m], one entry per dimension");
     b->set("Upper Corner", vec(1.0, 1.0), "Box: upper corner [m], one entry per dimension");
     b->set("Centre", vec(0.0, 0.0), "Ellipsoid: centre [m]");
@@ -218,6 +253,10 @@ RCP<const ParameterList> sceneValidParameters() {
            "Largest mirror factor beta = 1 + d_wall / d_fluid (Morris used 1.5; 10 keeps 3 layers exact, "
            "which the Poiseuille case needs for 1 %)",
            atLeast(1.0, 100.0));
+    vi.set("Body Velocity", "Rigid",
+           "Body particles in the viscous term: Rigid (their rigid velocity, with the body's Viscosity Factor) "
+           "or Mirror (the wall's mirror extrapolation with the distances to the body's surface)",
+           oneOf({"Rigid", "Mirror"}));
     ph.sublist("Walls", false, "Module 'Walls'")
         .set("No Penetration", true,
              "Fluid particles that pass a walled face are put back on it and lose their velocity into "
@@ -231,6 +270,15 @@ RCP<const ParameterList> sceneValidParameters() {
            "Carry the velocity to the shifted position, u += (dr . grad) u (Lind et al. 2012), with the "
            "renormalised gradient (exact for linear u). Measured: Taylor-Green L1 error 1.58 % -> 1.06 % "
            "but decay rate 0.58 % -> 0.72 %; dam-break front 10.8 % -> 11.5 % ahead; off by default");
+
+    ParameterList& rb = s->sublist("Rigid Bodies", false, "Settings shared by the Kind = Body blocks");
+    rb.set("Contact Distance", 1.0,
+           "A body particle closer than this many particle spacings to a wall particle or another body's "
+           "particle is in contact: an impulse at the mean contact point along the mean contact normal "
+           "removes the approach speed there",
+           atLeast(0.0, 5.0));
+    rb.set("Contact Restitution", 0.0, "Fraction of the approach speed a contact returns (0: inelastic)",
+           atLeast(0.0, 1.0));
 
     ParameterList& ts = s->sublist("Time Stepping", false, "Time integration");
     ts.set("End Time", 1.0, "Simulated time to reach [s]", atLeast(0.0));
@@ -305,6 +353,12 @@ void validateScene(ParameterList& p, const std::string& source) {
     for (const char* v : {"Lower Corner", "Upper Corner", "Centre", "Semi-Axes", "Initial Velocity",
                           "Initial Strain Rate"})
       checkLength(b, v, dim, where, source);
+    checkLength(b, "Initial Angular Velocity", dim == 2 ? 1 : 3, where, source);
+    checkLength(b, "Orientation", dim == 2 ? 1 : 4, where, source);
+    if (b.get<Array<double>>("Probes").size() % dim != 0)
+      throw InputError(source + ": parameter '" + where + "Probes' has " +
+                       std::to_string(b.get<Array<double>>("Probes").size()) + " entries: it needs " +
+                       std::to_string(dim) + " per probe (Domain/Dimension is " + std::to_string(dim) + ")");
   }
   for (const auto& m : splitModuleList(p.sublist("Physics").get<std::string>("Modules"))) {
     const auto names = moduleNames();

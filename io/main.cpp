@@ -74,8 +74,12 @@ std::string particleSummary(const Teuchos::ParameterList& scene) {
   try {
     const plunge::Simulation<Dim> sim(scene);
     const auto& ps = sim.particles();
-    return std::to_string(ps.size()) + " particles (" + std::to_string(ps.count(plunge::ParticleKind::Fluid)) +
-           " fluid, " + std::to_string(ps.count(plunge::ParticleKind::Wall)) + " wall)";
+    std::string text = std::to_string(ps.size()) + " particles (" +
+                       std::to_string(ps.count(plunge::ParticleKind::Fluid)) + " fluid, " +
+                       std::to_string(ps.count(plunge::ParticleKind::Wall)) + " wall, " +
+                       std::to_string(ps.count(plunge::ParticleKind::Body)) + " body)";
+    for (std::size_t i = 0; i < sim.bodies().size(); ++i) text += "\n  " + plunge::describe(sim.bodies()[i]);
+    return text;
   } catch (const std::invalid_argument& e) {
     throw plunge::InputError(std::string("scene geometry: ") + e.what());
   }

@@ -1,5 +1,5 @@
 # physics: SPH operators, free-surface condition, pressure-system assembly (no Tpetra here).
-add_library(plunge_physics Operators.cpp FreeSurface.cpp PressureSystem.cpp)
+add_library(plunge_physics Operators.cpp FreeSurface.cpp PressureSystem.cpp RigidBodies.cpp)
 target_link_libraries(plunge_physics PUBLIC plunge_core)
 
 # The time step and its modules; the projection drives the solver (through its pimpl header).

@@ -6,6 +6,7 @@
 
 #include "physics/FreeSurface.hpp"
 #include "physics/Neighbourhood.hpp"
+#include "physics/RigidBodies.hpp"
 
 #include <Teuchos_ParameterList.hpp>
 
@@ -17,7 +18,8 @@ namespace plunge {
 
 // Where a module acts in Algorithm 1 (Nair & Tomar 2016, after Lee et al. 2008).
 enum class Stage {
-  Predictor,         // u* = u^n + dt/rho (div(2 mu D) + f_B): adds to ctx.ps.v
+  Predictor,         // u* = u^n + dt/rho (div(2 mu D) + f_B): adds to ctx.ps.v (and the
+                     // reactions on body particles to ctx.solidForce)
   PressureCondition, // classifies PPE rows (free surface); called by the projection
   Projection,        // solves the PPE and corrects u^{n+1} = u* - dt grad p / rho
   PostStep,          // after r^{n+1}: shifting, boundary checks
@@ -42,6 +44,13 @@ struct StepContext {
   StepTimings timings;
   int ppeIterations = 0;
   double ppeResidual = 0;
+  // Rigid bodies (Simulation::step moves them): their shapes and viscosity for the modules, and
+  // what the modules give back: the force of the fluid on each body particle this step (the
+  // reaction of the pair terms of each force the fluid receives from it; zero elsewhere), and the
+  // body-force acceleration applied to the fluid this step (Body Force, with its ramp).
+  const RigidBodies<Dim>* bodies = nullptr;
+  VectorView<Dim> solidForce;
+  Vec<Dim> bodyAcceleration{};
 
   Neighbourhood<Dim> nb() const { return {ps, list, kernel, domain}; }
 };

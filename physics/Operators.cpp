@@ -183,37 +183,83 @@ void divergence(const Neighbourhood<Dim>& nb, const VectorView<Dim>& u, Divergen
   }
 }
 
+namespace {
+// The term of neighbour b in particle a's pressure gradient (grad p_a = sum_b of it), with the
+// form a uses; false when a skips b (a dry solid in a fluid particle's Symmetric gradient).
+template <int Dim>
+struct GradientPairs {
+  const ParticleSet<Dim>& ps;
+  const ScalarView& p;
+  GradientForm bulk, surface;
+  const std::vector<unsigned char>& mask;
+  const TensorView<Dim>& L;
+  bool dryWallsAreAir;
+
+  GradientForm formOf(std::size_t a) const { return (!mask.empty() && mask[a]) ? surface : bulk; }
+  bool term(std::size_t a, int b, GradientForm form, const Vec<Dim>& g, Vec<Dim>& out) const {
+    const double rhoA = ps.rho(a), pA = p(a);
+    if (dryWallsAreAir && form == GradientForm::Symmetric && !ps.solid(a) && ps.solid(b) && p(b) <= 0.0)
+      return false;
+    double w = 0.0;
+    Vec<Dim> gb = g;
+    switch (form) {
+      case GradientForm::Symmetric:
+        w = rhoA * ps.mass(b) * (pA / (rhoA * rhoA) + p(b) / (ps.rho(b) * ps.rho(b)));
+        break;
+      case GradientForm::ZeroAmbient: w = ps.volume(b) * p(b); break;
+      case GradientForm::Corrected:
+        w = ps.volume(b) * (p(b) - pA);
+        gb = applyL<Dim>(L, a, g);
+        break;
+    }
+    for (int d = 0; d < Dim; ++d) out[d] = w * gb[d];
+    return true;
+  }
+};
+
+template <int Dim>
+void requireL(GradientForm bulk, GradientForm surface, const TensorView<Dim>& L, std::size_t rows) {
+  if ((bulk == GradientForm::Corrected || surface == GradientForm::Corrected) && L.extent(0) < rows)
+    throw std::logic_error("corrected gradient needs the renormalisation matrices");
+}
+}  // namespace
+
 template <int Dim>
 void gradient(const Neighbourhood<Dim>& nb, const ScalarView& p, GradientForm bulk,
               GradientForm surface, const std::vector<unsigned char>& surfaceMask,
               const TensorView<Dim>& L, VectorView<Dim> out, bool dryWallsAreAir) {
-  const auto& ps = nb.particles;
-  if ((bulk == GradientForm::Corrected || surface == GradientForm::Corrected) && L.extent(0) < nb.rows())
-    throw std::logic_error("corrected gradient needs the renormalisation matrices");
-  const bool masked = !surfaceMask.empty();
+  requireL<Dim>(bulk, surface, L, nb.rows());
+  const GradientPairs<Dim> pairs{nb.particles, p, bulk, surface, surfaceMask, L, dryWallsAreAir};
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < nb.rows(); ++a) {
-    const GradientForm form = (masked && surfaceMask[a]) ? surface : bulk;
-    const double rhoA = ps.rho(a), pA = p(a);
-    const bool skipDryWalls = dryWallsAreAir && form == GradientForm::Symmetric && ps.kindOf(a) == ParticleKind::Fluid;
-    Vec<Dim> s{};
+    const GradientForm form = pairs.formOf(a);
+    Vec<Dim> s{}, t;
     nb.forEachNeighbour(a, [&](int b, const Vec<Dim>&, double, const Vec<Dim>& g) {
-      if (skipDryWalls && ps.kindOf(b) == ParticleKind::Wall && p(b) <= 0.0) return;
-      double w = 0.0;
-      Vec<Dim> gb = g;
-      switch (form) {
-        case GradientForm::Symmetric:
-          w = rhoA * ps.mass(b) * (pA / (rhoA * rhoA) + p(b) / (ps.rho(b) * ps.rho(b)));
-          break;
-        case GradientForm::ZeroAmbient: w = ps.volume(b) * p(b); break;
-        case GradientForm::Corrected:
-          w = ps.volume(b) * (p(b) - pA);
-          gb = applyL<Dim>(L, a, g);
-          break;
-      }
-      for (int d = 0; d < Dim; ++d) s[d] += w * gb[d];
+      if (pairs.term(a, b, form, g, t))
+        for (int d = 0; d < Dim; ++d) s[d] += t[d];
     });
     for (int d = 0; d < Dim; ++d) out(a, d) = s[d];
+  }
+}
+
+template <int Dim>
+void pressureForceOnBodies(const Neighbourhood<Dim>& nb, const ScalarView& p, GradientForm bulk,
+                           GradientForm surface, const std::vector<unsigned char>& surfaceMask,
+                           const TensorView<Dim>& L, VectorView<Dim> out, bool dryWallsAreAir) {
+  requireL<Dim>(bulk, surface, L, nb.rows());
+  const auto& ps = nb.particles;
+  const GradientPairs<Dim> pairs{ps, p, bulk, surface, surfaceMask, L, dryWallsAreAir};
+#pragma omp parallel for schedule(static)
+  for (std::size_t b = 0; b < nb.rows(); ++b) {
+    if (ps.kindOf(b) != ParticleKind::Body) continue;
+    Vec<Dim> s{}, t, gab;
+    nb.forEachNeighbour(b, [&](int a, const Vec<Dim>&, double, const Vec<Dim>& gba) {
+      if (ps.solid(a)) return;
+      for (int d = 0; d < Dim; ++d) gab[d] = -gba[d];  // grad_a W_ab = -grad_b W_ba
+      if (pairs.term(a, static_cast<int>(b), pairs.formOf(a), gab, t))
+        for (int d = 0; d < Dim; ++d) s[d] += ps.mass(a) / ps.rho(a) * t[d];
+    });
+    for (int d = 0; d < Dim; ++d) out(b, d) += s[d];
   }
 }
 
@@ -260,6 +306,9 @@ void laplacian(const Neighbourhood<Dim>& nb, const ScalarView& p, ScalarView out
   template void gradient<D>(const Neighbourhood<D>&, const ScalarView&, GradientForm,            \
                             GradientForm, const std::vector<unsigned char>&,                     \
                             const TensorView<D>&, VectorView<D>, bool);                          \
+  template void pressureForceOnBodies<D>(const Neighbourhood<D>&, const ScalarView&, GradientForm,  \
+                                         GradientForm, const std::vector<unsigned char>&,        \
+                                         const TensorView<D>&, VectorView<D>, bool);             \
   template void velocityGradient<D>(const Neighbourhood<D>&, const VectorView<D>&, const TensorView<D>&, \
                                     TensorView<D>);                                              \
   template void laplacian<D>(const Neighbourhood<D>&, const ScalarView&, ScalarView, double);

@@ -65,13 +65,22 @@ void divergence(const Neighbourhood<Dim>& nb, const VectorView<Dim>& u, Divergen
 
 // Gradient of p: `bulk` everywhere, `surface` where surfaceMask[a] != 0 (the particles the
 // free-surface condition corrects); mask may be empty. `L` for GradientForm::Corrected only.
-// dryWallsAreAir: in the Symmetric form of a fluid particle, wall neighbours at ambient pressure
-// (p <= 0: above the water, or left by it) are skipped like the missing neighbours of the free
-// surface, instead of pushing with the particle's own pressure p_a.
+// dryWallsAreAir: in the Symmetric form of a fluid particle, solid (wall and body) neighbours at
+// ambient pressure (p <= 0: above the water, or left by it) are skipped like the missing neighbours
+// of the free surface, instead of pushing with the particle's own pressure p_a.
 template <int Dim>
 void gradient(const Neighbourhood<Dim>& nb, const ScalarView& p, GradientForm bulk,
               GradientForm surface, const std::vector<unsigned char>& surfaceMask,
               const TensorView<Dim>& L, VectorView<Dim> out, bool dryWallsAreAir = false);
+
+// The reaction of the fluid's pressure gradient on solid particles: for every body particle b,
+// out(b) += sum over its fluid neighbours a of m_a/rho_a x (the term of b in a's gradient, with a's
+// form and skips), so the pressure force the fluid receives from b is exactly -out(b) (Nair &
+// Tomar 2016, Eq. 16 summed from the fluid side). Same arguments as gradient().
+template <int Dim>
+void pressureForceOnBodies(const Neighbourhood<Dim>& nb, const ScalarView& p, GradientForm bulk,
+                           GradientForm surface, const std::vector<unsigned char>& surfaceMask,
+                           const TensorView<Dim>& L, VectorView<Dim> out, bool dryWallsAreAir = false);
 
 // Velocity gradient out(a, i, j) = du_i/dx_j = sum_b V_b (u_b,i - u_a,i) (L_a grad_a W_ab)_j,
 // exact for linear u (renormalised, Bonet & Lok 1999).

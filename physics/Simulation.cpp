@@ -58,6 +58,20 @@ ParticleSet<Dim> buildSceneParticles(const ParameterList& scene, const Lattice& 
   const double rho = scene.sublist("Fluid").get<double>("Density");
   const auto& blocks = scene.sublist("Geometry").sublist("Blocks");
   ParticleBuilder<Dim> builder;
+  // Bodies displace the fluid: fluid points inside a body's shape are not made.
+  const std::vector<BodySpec<Dim>> bodies = bodySpecs<Dim>(scene);
+  auto inBody = [&](const Vec<Dim>& x, const BodySpec<Dim>& b) {
+    Vec3 r{};
+    for (int d = 0; d < Dim; ++d) r[d] = x[d] - b.centre[d];
+    return b.shape.signedDistance(from3<Dim>(transpose(b.orientation.matrix()) * r)) < 0.0;
+  };
+  auto outsideBodies = [&](std::vector<Vec<Dim>> pts) {
+    if (bodies.empty()) return pts;
+    std::vector<Vec<Dim>> kept;
+    for (const auto& x : pts)
+      if (std::none_of(bodies.begin(), bodies.end(), [&](const auto& b) { return inBody(x, b); })) kept.push_back(x);
+    return kept;
+  };
   // Initial velocity per block: u = U + rate * (x - centre), applied after building.
   struct Motion { std::size_t begin, end; Vec<Dim> u, rate, centre, lo; double width; bool taylorGreen; };
   std::vector<Motion> motions;
@@ -67,6 +81,7 @@ ParticleSet<Dim> buildSceneParticles(const ParameterList& scene, const Lattice& 
     const bool box = b.get<std::string>("Shape") == "Box";
     const Vec<Dim> lo = vecOf<Dim>(b, "Lower Corner"), hi = vecOf<Dim>(b, "Upper Corner");
     try {
+      if (b.get<std::string>("Kind") == "Body") continue;  // below, after the fluid and walls
       if (b.get<std::string>("Kind") == "Wall") {
         if (!box) throw std::invalid_argument("wall blocks must have Shape = Box");
         builder.addWithVolume(wallLayers<Dim>(lo, hi, lattice, b.get<int>("Layers"),
@@ -78,11 +93,11 @@ ParticleSet<Dim> buildSceneParticles(const ParameterList& scene, const Lattice& 
       m.begin = builder.size();
       Vec<Dim> centre = vecOf<Dim>(b, "Centre");
       if (box) {
-        builder.addWithVolume(fillBox<Dim>(lo, hi, lattice), ParticleKind::Fluid, rho, volume);
+        builder.addWithVolume(outsideBodies(fillBox<Dim>(lo, hi, lattice)), ParticleKind::Fluid, rho, volume);
         for (int d = 0; d < Dim; ++d) centre[d] = 0.5 * (lo[d] + hi[d]);
       } else {
-        builder.addWithVolume(fillEllipsoid<Dim>(centre, vecOf<Dim>(b, "Semi-Axes"), lattice), ParticleKind::Fluid,
-                              rho, volume);
+        builder.addWithVolume(outsideBodies(fillEllipsoid<Dim>(centre, vecOf<Dim>(b, "Semi-Axes"), lattice)),
+                              ParticleKind::Fluid, rho, volume);
       }
       m.end = builder.size();
       m.u = vecOf<Dim>(b, "Initial Velocity");
@@ -95,6 +110,30 @@ ParticleSet<Dim> buildSceneParticles(const ParameterList& scene, const Lattice& 
       motions.push_back(m);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument("Geometry/Blocks/" + name + ": " + e.what());
+    }
+  }
+  // Body particles carry the fluid's density (they are solid particles of the PPE, like walls);
+  // the body's own density enters through its mass (physics/RigidBodies.hpp).
+  const auto& k = scene.sublist("Kernel");
+  const double dx = scene.sublist("Geometry").get<double>("Particle Spacing");
+  const double support =
+      Kernel<Dim>(kernelTypeFromName(k.get<std::string>("Type")), k.get<double>("Smoothing Length Factor") * dx)
+          .supportRadius();
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const auto& b = bodies[i];
+    const int layers = b.conformingLayers > 0 ? b.conformingLayers : static_cast<int>(std::ceil(support / dx)) + 1;
+    std::vector<LayoutPoint<Dim>> pts;
+    try {
+      pts = b.shape.layout(b.layout, lattice, layers);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("Geometry/Blocks/" + b.name + ": " + e.what());
+    }
+    const Mat3 R = b.orientation.matrix();
+    for (const auto& p : pts) {
+      const Vec3 r = R * to3<Dim>(p.x);
+      Vec<Dim> x;
+      for (int d = 0; d < Dim; ++d) x[d] = b.centre[d] + r[d];
+      builder.addWithVolume({x}, ParticleKind::Body, rho, p.volume, static_cast<int>(i));
     }
   }
   ParticleSet<Dim> ps = builder.build();
@@ -144,6 +183,11 @@ Simulation<Dim>::Simulation(const ParameterList& scene) : scene_(scene) {
   const Lattice lattice = sceneLattice(scene);
   ps_ = buildSceneParticles<Dim>(scene, lattice);
   if (ps_.count(ParticleKind::Fluid) == 0) throw std::invalid_argument("the scene has no fluid particles");
+  bodies_ = RigidBodies<Dim>(bodySpecs<Dim>(scene), ps_, dx_, gravity_);
+  const auto& rb = scene.sublist("Rigid Bodies");
+  bodies_.setContact(rb.get<double>("Contact Distance") * dx_, rb.get<double>("Contact Restitution"));
+  checkBodies();
+  bodies_.place(ps_);
   try {
     search_->build(ps_, list_);  // fails now, not at step 1, if the scene puts particles outside
   } catch (const std::exception& e) {
@@ -152,6 +196,7 @@ Simulation<Dim>::Simulation(const ParameterList& scene) : scene_(scene) {
   }
   x0_ = VectorView<Dim>("x0", ps_.size());
   v0_ = VectorView<Dim>("v0", ps_.size());
+  if (!bodies_.empty()) solidForce_ = VectorView<Dim>("force on solid particles", ps_.size());
 
   // Compose the modules the scene names, in step order; only those are constructed.
   const ModuleSetup setup{scene, dx_, h, kernel_->type(), lattice, startTime_};
@@ -243,6 +288,34 @@ void Simulation<Dim>::checkFinite() const {
   }
 }
 
+// Set-up checks of the bodies, each naming its block: it must hold the kernel support, stay inside
+// the domain and not overlap a wall or another body.
+template <int Dim>
+void Simulation<Dim>::checkBodies() const {
+  const double support = kernel_->supportRadius();
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    const auto& b = bodies_[i];
+    const std::string where = "Geometry/Blocks/" + b.spec.name + ": ";
+    if (b.spec.shape.thickness() < support) {
+      std::ostringstream msg;
+      msg << where << "the body is " << b.spec.shape.thickness() << " m thick, thinner than the kernel support "
+          << support << " m (make it thicker or the spacing finer)";
+      throw std::invalid_argument(msg.str());
+    }
+    for (std::size_t k = b.begin; k < b.end; ++k)
+      if (!domain_.contains(&ps_.x(k, 0)))
+        throw std::invalid_argument(where + "the body reaches outside the Domain (enlarge Domain or move the body)");
+    for (std::size_t c = 0; c < ps_.size(); ++c) {
+      const bool otherSolid = ps_.kindOf(c) == ParticleKind::Wall ||
+                              (ps_.kindOf(c) == ParticleKind::Body && ps_.body(c) != static_cast<int>(i));
+      if (!otherSolid || b.signedDistance(&ps_.x(c, 0)) >= 0.0) continue;
+      throw std::invalid_argument(where + "the body overlaps " +
+                                  (ps_.kindOf(c) == ParticleKind::Wall ? std::string("a wall")
+                                                                       : "the body '" + bodies_[ps_.body(c)].spec.name + "'"));
+    }
+  }
+}
+
 // Settling (t < 0): u <- u exp(-dt / tau) on the fluid, and u = 0 once the step reaches t = 0.
 template <int Dim>
 void Simulation<Dim>::settle(double dt, bool atRest) {
@@ -260,12 +333,19 @@ void Simulation<Dim>::step() {
   const double dt = chooseTimeStep();
   StepContext<Dim> ctx{ps_, domain_, *kernel_, list_, x0_, v0_, dx_, rho0_, mu_, gravity_, time_, dt, step_,
                        StepTimings{}, 0, 0.0};
+  const bool held = settling();  // bodies wait at rest until the pool has settled (t = 0)
+  if (!bodies_.empty()) {
+    ctx.bodies = &bodies_;
+    ctx.solidForce = solidForce_;
+    Kokkos::deep_copy(solidForce_, 0.0);
+  }
   try {
     auto t0 = std::chrono::steady_clock::now();
-    // r* = r^n + dt u^n (fluid; walls are fixed).
+    // r* = r^n + dt u^n (fluid; walls are fixed; bodies move rigidly to R* = R^n + dt V^n).
     for (std::size_t a = 0; a < n; ++a)
       if (isFluid(ps_, a))
         for (int d = 0; d < Dim; ++d) ps_.x(a, d) = x0_(a, d) + dt * v0_(a, d);
+    bodies_.predict(ps_, v0_, dt, held);
     wrapPeriodic();
     ctx.timings.other += since(t0);
 
@@ -274,10 +354,16 @@ void Simulation<Dim>::step() {
     ctx.timings.neighbours += since(t0);
 
     for (auto& m : modules_)
-      if (m->stage() == Stage::Predictor || m->stage() == Stage::Projection) m->apply(ctx);
+      if (m->stage() == Stage::Predictor) m->apply(ctx);
+    // V* = V^n + dt (g + F_visc / M): the bodies' predictor, which the projection's divergence sees.
+    bodies_.accelerate(ps_, solidForce_, ctx.bodyAcceleration, dt, held);
+    for (auto& m : modules_)
+      if (m->stage() == Stage::Projection) m->apply(ctx);
+    // V^{n+1}, R^{n+1}: the bodies' corrector with the whole fluid force (and contacts).
+    t0 = std::chrono::steady_clock::now();
+    bodies_.correct(ps_, ctx.nb(), solidForce_, ctx.bodyAcceleration, dt, held);
 
     // r^{n+1} = r^n + dt/2 (u^n + u^{n+1}).
-    t0 = std::chrono::steady_clock::now();
     for (std::size_t a = 0; a < n; ++a)
       if (isFluid(ps_, a))
         for (int d = 0; d < Dim; ++d) ps_.x(a, d) = x0_(a, d) + 0.5 * dt * (v0_(a, d) + ps_.v(a, d));
@@ -288,11 +374,14 @@ void Simulation<Dim>::step() {
     checkFinite();
     for (std::size_t a = 0; a < n; ++a)
       if (!domain_.contains(&ps_.x(a, 0))) search_->build(ps_, list_);  // throws, naming it
+    bodies_.checkNoFluidInside(ps_);
+    bodies_.measureProbes(ps_, *kernel_);
     if (settling()) settle(dt, time_ + dt >= 0.0);
     ctx.timings.other += since(t0);
   } catch (const std::exception& e) {
     Kokkos::deep_copy(ps_.x, x0_);
     Kokkos::deep_copy(ps_.v, v0_);
+    bodies_.restore(ps_);
     std::ostringstream msg;
     msg << "step " << step_ + 1 << " (t = " << time_ << " s -> " << time_ + dt << " s): " << e.what();
     throw std::runtime_error(msg.str());
@@ -326,6 +415,8 @@ StepDiagnostics Simulation<Dim>::diagnostics() const {
     d.fluidPE -= ps_.mass(a) * gx;
     d.volume += ps_.volume(a);
   }
+  d.bodyKE = bodies_.kineticEnergy();
+  d.bodyPE = bodies_.potentialEnergy();
   return d;
 }
 

@@ -5,6 +5,8 @@
 //   div(grad p / rho) = div u* / dt                Projection (with PressureCondition modules)
 //   u^{n+1} = u* - dt grad p / rho
 //   r^{n+1} = r^n + dt/2 (u^n + u^{n+1})
+// with the rigid bodies moved alongside (physics/RigidBodies.hpp): R* before the neighbour
+// search, V* after the predictor, V^{n+1} and R^{n+1} from the fluid's force after the projection.
 //   shifting, wall checks                          PostStep modules
 #pragma once
 
@@ -24,6 +26,7 @@ struct StepDiagnostics {
   double time = 0, dt = 0;
   int ppeIterations = 0;
   double ppeResidual = 0, maxSpeed = 0, fluidKE = 0, fluidPE = 0, volume = 0;
+  double bodyKE = 0, bodyPE = 0;  // all rigid bodies: translation + rotation, -M g . R
   StepTimings timings;
 };
 
@@ -52,6 +55,8 @@ class Simulation {
   ParticleSet<Dim>& particles() { return ps_; }
   const ParticleSet<Dim>& particles() const { return ps_; }
   const Domain<Dim>& domain() const { return domain_; }
+  const RigidBodies<Dim>& bodies() const { return bodies_; }
+  RigidBodies<Dim>& bodies() { return bodies_; }
   double spacing() const { return dx_; }
 
   std::vector<std::string> composedModules() const;
@@ -64,6 +69,7 @@ class Simulation {
   void wrapPeriodic();
   void checkFinite() const;
   void settle(double dt, bool atRest);
+  void checkBodies() const;
 
   const Teuchos::ParameterList scene_;
   ParticleSet<Dim> ps_;
@@ -76,6 +82,8 @@ class Simulation {
   Vec<Dim> gravity_{};
   double time_ = 0.0, startTime_, endTime_, lastDt_ = 0.0, settlingDamping_;
   long long step_ = 0, maxSteps_;
+  RigidBodies<Dim> bodies_;
+  VectorView<Dim> solidForce_;  // the fluid's force on each body particle this step
   std::vector<std::unique_ptr<Module<Dim>>> modules_;  // in step order
   StepTimings lastTimings_;
   int lastIterations_ = 0;

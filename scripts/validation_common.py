@@ -235,3 +235,10 @@ def finish(fig, png, ok):
     fig.savefig(png)
     print(f"plot: {png}")
     sys.exit(0 if ok else 1)
+
+
+def read_bodies(out_dir):
+    """OUT_DIR/bodies.csv as a list (one entry per body index) of {column: array}, one row per step."""
+    rows = read_csv(os.path.join(out_dir, "bodies.csv"))
+    index = rows["body"].astype(int)
+    return [{k: v[index == i] for k, v in rows.items()} for i in range(index.max() + 1)]

@@ -189,3 +189,7 @@ set_tests_properties(check:geometry-error-fails PROPERTIES LABELS params
 add_test(NAME run:tank3d
   COMMAND plunge run ${CMAKE_CURRENT_SOURCE_DIR}/data/tank3d.xml --output ${CMAKE_CURRENT_BINARY_DIR}/run-tank3d)
 set_tests_properties(run:tank3d PROPERTIES LABELS regression PASS_REGULAR_EXPRESSION "\\(3D\\), 4108 particles.*run finished: 100 steps")
+
+# Rigid bodies: shapes and layouts, free flight, momentum exchange, set-up checks (GoogleTest).
+plunge_unit_test(test_bodies unit SOURCES BodyTest.cpp LIBS plunge_scene)
+target_compile_definitions(test_bodies PRIVATE PLUNGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -6,6 +6,7 @@
 #include "physics/Simulation.hpp"
 
 #include <gtest/gtest.h>
+#include <hdf5.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -116,6 +117,33 @@ TEST_F(Checkpoint, RestartedRunMatchesTheUninterruptedRunAcrossTheEndOfSettling)
                                                "Time Stepping/Settling Time=0.0075"}));
 }
 
+// A scene with a rigid body: its pose, velocity and spin come back from /bodies and the resumed
+// run moves it as the uninterrupted one does (the Greenhow & Lin entry at D / dx = 11, 40 steps).
+TEST_F(Checkpoint, RestartedRunWithABodyMatchesTheUninterruptedRun) {
+  checkRestartMatches(loadScene(example("greenhow_lin"),
+                                {"Geometry/Particle Spacing=0.01", "Time Stepping/Maximum Steps=40"}));
+}
+
+TEST_F(Checkpoint, RefusesACheckpointWithoutTheScenesBodies) {
+  const auto scene = loadScene(example("greenhow_lin"), {"Geometry/Particle Spacing=0.01"});
+  Simulation<2> sim(*scene.params);
+  const std::string file = path("checkpoint.h5");
+  writeCheckpoint(file, sim, *scene.params);
+  {  // The same file without its /bodies group (as a body-free scene of this size would write it).
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    ASSERT_GE(H5Ldelete(f, "bodies", H5P_DEFAULT), 0);
+    H5Fclose(f);
+  }
+  Simulation<2> loaded(*scene.params);
+  try {
+    readCheckpoint(file, loaded);
+    FAIL() << "a checkpoint without the body state was accepted";
+  } catch (const std::runtime_error& e) {
+    expectMentions(e.what(), {file, "/bodies", "1 bodies"});
+  }
+}
+
 void Checkpoint::checkRestartMatches(const SceneInput& scene) {
   Simulation<2> whole(*scene.params);
   while (!whole.finished()) whole.step();
@@ -146,6 +174,17 @@ void Checkpoint::checkRestartMatches(const SceneInput& scene) {
   EXPECT_LE(dx, 1e-12);
   EXPECT_LE(dv, 1e-12);
   EXPECT_LE(dp, 1e-12);
+  ASSERT_EQ(whole.bodies().size(), resumed.bodies().size());
+  for (std::size_t i = 0; i < whole.bodies().size(); ++i) {
+    const auto &p = whole.bodies()[i], &q = resumed.bodies()[i];
+    for (int d = 0; d < 3; ++d) {
+      EXPECT_NEAR(p.X[d], q.X[d], 1e-12 * (1.0 + std::abs(p.X[d])));
+      EXPECT_NEAR(p.V[d], q.V[d], 1e-12 * (1.0 + std::abs(p.V[d])));
+      EXPECT_NEAR(p.Omega[d], q.Omega[d], 1e-12 * (1.0 + std::abs(p.Omega[d])));
+    }
+    EXPECT_NEAR(p.q.angleZ(), q.q.angleZ(), 1e-12);
+    EXPECT_GT(std::abs(p.X[1] - p.spec.centre[1]), 0.01);  // it did move
+  }
 }
 
 TEST_F(Checkpoint, RefusesAnotherParticleCount) {

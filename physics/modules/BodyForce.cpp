@@ -1,4 +1,5 @@
-// Body force predictor: u* += dt f_B on fluid particles, f_B = gravity, optionally ramped in
+// Body force predictor: u* += dt f_B on fluid particles (rigid bodies get the same f_B through
+// ctx.bodyAcceleration), f_B = gravity, optionally ramped in
 // over "Ramp Time" as (1 - cos(pi t / T)) / 2 to avoid the start-up pressure transient; t counts
 // from the start of the run, which is -Settling Time when the scene settles first.
 #include "physics/modules/Modules.hpp"
@@ -21,7 +22,8 @@ double BodyForce<Dim>::rampFactor(double t) const {
 
 template <int Dim>
 void BodyForce<Dim>::apply(StepContext<Dim>& ctx) {
-  const double f = rampFactor(ctx.time + ctx.dt) * ctx.dt;
+  const double ramp = rampFactor(ctx.time + ctx.dt), f = ramp * ctx.dt;
+  for (int d = 0; d < Dim; ++d) ctx.bodyAcceleration[d] = ramp * ctx.gravity[d];  // the bodies feel it too
   auto& ps = ctx.ps;
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < ps.nOwned; ++a)

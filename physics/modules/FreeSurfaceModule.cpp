@@ -31,25 +31,37 @@ FreeSurfaceModule<Dim>::FreeSurfaceModule(const ModuleSetup& s)
 
 template <int Dim>
 void FreeSurfaceModule<Dim>::computeWallFluidSide(const StepContext<Dim>& ctx) {
-  // Sums of V W and V F over the lattice points around each wall particle that lie inside a wall
-  // box (the fluid side it would have if the box were full).
+  // Sums of V W and V F over the lattice points around each solid particle that lie on its fluid
+  // side if the fluid filled it: inside a wall box for a wall particle, outside the body's shape
+  // for a body particle. A body's sums are taken in its own frame, once: they do not change
+  // under its rigid motion.
   const auto& ps = ctx.ps;
   const double R = ctx.kernel.supportRadius(), eta2 = std::pow(etaOverH_ * ctx.kernel.h(), 2);
   const double vol = lattice_.cellVolume<Dim>();
   wallSideW_.assign(ps.nOwned, 0.0);
   wallSideF_.assign(ps.nOwned, 0.0);
   for (std::size_t a = 0; a < ps.nOwned; ++a) {
-    if (ps.kind(a) != static_cast<int>(ParticleKind::Wall)) continue;
+    const ParticleKind kind = ps.kindOf(a);
+    if (!isSolid(kind)) continue;
+    const bool body = kind == ParticleKind::Body;
+    const Shape<Dim>* shape = body ? &(*ctx.bodies)[ps.body(a)].spec.shape : nullptr;
+    Vec<Dim> centre;
+    for (int d = 0; d < Dim; ++d) centre[d] = ps.x(a, d);
+    if (body) centre = ctx.bodies->shapeFramePosition(a, ps);
     lattice_.forEachNeighbourOffset<Dim>(R, [&](const Vec<Dim>& off, double r) {
       Vec<Dim> q;
-      for (int d = 0; d < Dim; ++d) q[d] = ps.x(a, d) + off[d];
-      bool inside = false;
-      for (const auto& w : walls_) {
-        bool in = true;
-        for (int d = 0; d < Dim; ++d) in = in && q[d] > w.lo[d] && q[d] < w.hi[d];
-        inside = inside || in;
+      for (int d = 0; d < Dim; ++d) q[d] = centre[d] + off[d];
+      bool fluidSide = false;
+      if (body) {
+        fluidSide = shape->signedDistance(q) > 0.0;
+      } else {
+        for (const auto& w : walls_) {
+          bool in = true;
+          for (int d = 0; d < Dim; ++d) in = in && q[d] > w.lo[d] && q[d] < w.hi[d];
+          fluidSide = fluidSide || in;
+        }
       }
-      if (!inside) return;
+      if (!fluidSide) return;
       wallSideW_[a] += vol * ctx.kernel.W(r);
       wallSideF_[a] += vol * laplacianWeight<Dim>(off, r, ctx.kernel.gradW(off, r), eta2);
     });
@@ -60,9 +72,11 @@ template <int Dim>
 void FreeSurfaceModule<Dim>::classifyRows(const StepContext<Dim>& ctx, std::vector<SurfaceRow>& rows,
                                           std::vector<double>& missing) {
   condition_.classify(ctx.nb(), ctx.rho0, rows, &missing);
-  if (!wallCorrection_ || walls_.empty() || condition_.settings().method != FreeSurfaceMethod::NairTomar) return;
-  // Walls above the water: the fluid side of their support is air. The missing fluid neighbours
-  // are taken at p = 0, as for fluid particles, so the wall pressure there is ambient.
+  const bool solids = !walls_.empty() || (ctx.bodies && !ctx.bodies->empty());
+  if (!wallCorrection_ || !solids || condition_.settings().method != FreeSurfaceMethod::NairTomar) return;
+  // Solids above the water (walls, bodies leaving it): the fluid side of their support is air. The
+  // missing fluid neighbours are taken at p = 0, as for fluid particles, so their pressure there is
+  // ambient.
   if (wallSideW_.size() != ctx.ps.nOwned) computeWallFluidSide(ctx);
   const auto& ps = ctx.ps;
   const auto nb = ctx.nb();
@@ -70,7 +84,7 @@ void FreeSurfaceModule<Dim>::classifyRows(const StepContext<Dim>& ctx, std::vect
   const double threshold = condition_.settings().supportThreshold;
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < ps.nOwned; ++a) {
-    if (ps.kind(a) != static_cast<int>(ParticleKind::Wall) || wallSideW_[a] <= 0.0) continue;
+    if (!ps.solid(a) || wallSideW_[a] <= 0.0) continue;
     double w = 0.0, f = 0.0;
     nb.forEachNeighbour(a, [&](int b, const Vec<Dim>& rab, double r, const Vec<Dim>& g) {
       if (ps.kind(b) != static_cast<int>(ParticleKind::Fluid)) return;

@@ -48,9 +48,10 @@ class Viscosity : public Module<Dim> {
 
  private:
   std::vector<WallBox<Dim>> walls_;
-  bool mirror_;
+  bool mirror_, bodyMirror_;
   double betaMax_;
   std::vector<double> wallDistance_;  // per particle, distance to the nearest walled face
+  std::vector<double> bodyDistance_;  // per particle, distance to the nearest body's surface
 };
 
 // "Free Surface": Nair-Tomar or a detection criterion. Reads the "Free Surface" sublist.

@@ -120,14 +120,16 @@ void PressureProjection<Dim>::rightHandSide(StepContext<Dim>& ctx) {
     for (std::size_t a = 0; a < n; ++a)
       if (ps.kind(a) == static_cast<int>(ParticleKind::Wall))
         for (int d = 0; d < Dim; ++d) ps.v(a, d) = 0.0;
-  // Laplacian wall rows: the one-sided support of the outer wall layers makes the renormalised
-  // divergence meaningless there, so walls take the plain form (or none: zero velocity inside).
-  if (!extrapolateWalls_ && wallDivergence_ != WallDivergence::SameAsFluid) {
+  // Laplacian solid rows (walls and bodies): the one-sided support of the outer layers makes the
+  // renormalised divergence meaningless there, so solids take the plain form with their own
+  // (zero or rigid) velocity (or none: no divergence inside a solid).
+  const bool laplacianSolids = !extrapolateWalls_ || (ctx.bodies && !ctx.bodies->empty());
+  if (laplacianSolids && wallDivergence_ != WallDivergence::SameAsFluid) {
     if (wallDiv_.extent(0) != n) wallDiv_ = ScalarView("wall div", n);
     if (wallDivergence_ == WallDivergence::NonConservative)
       divergence<Dim>(nb, ps.v, DivergenceForm::NonConservative, L_, wallDiv_);
     for (std::size_t a = 0; a < n; ++a)
-      if (ps.kind(a) == static_cast<int>(ParticleKind::Wall))
+      if (ps.solid(a) && !(extrapolateWalls_ && ps.kindOf(a) == ParticleKind::Wall))
         div_(a) = wallDivergence_ == WallDivergence::Zero ? 0.0 : wallDiv_(a);
   }
 }
@@ -188,19 +190,19 @@ void PressureProjection<Dim>::relaxDensity(const StepContext<Dim>& ctx) {
 
 template <int Dim>
 void PressureProjection<Dim>::correctVelocity(StepContext<Dim>& ctx) {
-  // u^{n+1} = u* - dt grad p / rho on fluid particles (walls stay at rest).
+  // u^{n+1} = u* - dt grad p / rho on fluid particles (walls stay at rest, bodies move rigidly).
   auto& ps = ctx.ps;
   const std::size_t n = ps.nOwned;
   if (gradP_.extent(0) != n) gradP_ = VectorView<Dim>("grad p", n);
-  // A wall cannot pull the fluid: negative wall pressure (the fluid leaving the wall) is clipped;
-  // with Clamp Fluid Suction the fluid's own tension is clipped too (tensile instability).
-  for (std::size_t a = 0; a < n; ++a) {
-    const int k = ps.kind(a);
-    if ((clampWallSuction_ && k == static_cast<int>(ParticleKind::Wall)) ||
-        (clampFluidSuction_ && k == static_cast<int>(ParticleKind::Fluid)))
-      ps.p(a) = std::max(0.0, ps.p(a));
-  }
-  gradient<Dim>(ctx.nb(), ps.p, bulkGradient_, surfaceGradient_, mask_, L_, gradP_, dryWallsAreAir_ && freeSurface_);
+  // A solid cannot pull the fluid: negative wall and body pressure (the fluid leaving the solid) is
+  // clipped; with Clamp Fluid Suction the fluid's own tension is clipped too (tensile instability).
+  for (std::size_t a = 0; a < n; ++a)
+    if ((clampWallSuction_ && ps.solid(a)) || (clampFluidSuction_ && !ps.solid(a))) ps.p(a) = std::max(0.0, ps.p(a));
+  const bool dryAir = dryWallsAreAir_ && freeSurface_;
+  gradient<Dim>(ctx.nb(), ps.p, bulkGradient_, surfaceGradient_, mask_, L_, gradP_, dryAir);
+  // What the fluid receives from a body, the body receives back (Eq. 16 from the fluid side).
+  if (ctx.bodies && !ctx.bodies->empty() && ctx.solidForce.extent(0) >= n)
+    pressureForceOnBodies<Dim>(ctx.nb(), ps.p, bulkGradient_, surfaceGradient_, mask_, L_, ctx.solidForce, dryAir);
   const double dt = ctx.dt;
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a)

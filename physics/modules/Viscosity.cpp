@@ -4,6 +4,9 @@
 // u_ab = beta u_a with beta = min(beta_max, 1 + d_b / d_a) (Morris' mirror extrapolation, d = the
 // distances to the wall face), which puts u = 0 on the wall face itself rather than on the first
 // wall layer ("Wall Velocity = Mirror"); "Zero" takes the wall particles' u = 0 as it is.
+// Against a body particle b (its rigid velocity u_b): u_ab = u_a - u_b ("Body Velocity = Rigid",
+// with the body's Viscosity Factor: the paper's high-viscosity no-slip) or beta (u_a - u_b) with
+// the distances to the body's surface ("Mirror"). The body gets the reaction of every pair term.
 #include "physics/modules/Modules.hpp"
 
 #include "physics/Operators.hpp"
@@ -17,6 +20,7 @@ template <int Dim>
 Viscosity<Dim>::Viscosity(const ModuleSetup& s)
     : walls_(wallBoxes<Dim>(s.scene)),
       mirror_(s.scene.sublist("Physics").sublist("Viscosity").get<std::string>("Wall Velocity") == "Mirror"),
+      bodyMirror_(s.scene.sublist("Physics").sublist("Viscosity").get<std::string>("Body Velocity") == "Mirror"),
       betaMax_(s.scene.sublist("Physics").sublist("Viscosity").get<double>("Mirror Limit")) {}
 
 template <int Dim>
@@ -26,7 +30,8 @@ void Viscosity<Dim>::apply(StepContext<Dim>& ctx) {
   const double mu = ctx.mu, dt = ctx.dt;
   const double eta2 = std::pow(kDefaultEtaOverH * ctx.kernel.h(), 2);
   const auto& u = ctx.v0;
-  const bool mirror = mirror_ && !walls_.empty();
+  const RigidBodies<Dim>* bodies = ctx.bodies && !ctx.bodies->empty() ? ctx.bodies : nullptr;
+  const bool mirror = mirror_ && !walls_.empty(), bodyMirror = bodyMirror_ && bodies;
   if (mirror) {
     // Distance of every particle to the nearest walled face (wall particles: outside, > 0).
     wallDistance_.assign(ps.size(), 1e300);
@@ -36,21 +41,56 @@ void Viscosity<Dim>::apply(StepContext<Dim>& ctx) {
         wallDistance_[a] = std::min(wallDistance_[a], std::abs(d));
       }
   }
+  if (bodyMirror) {
+    // Distance of every particle to the surface of the nearest body, and which body.
+    bodyDistance_.assign(ps.size(), 1e300);
+    for (std::size_t a = 0; a < ps.size(); ++a) {
+      if (ps.kindOf(a) == ParticleKind::Body) {
+        bodyDistance_[a] = std::abs((*bodies)[ps.body(a)].signedDistance(&ps.x(a, 0)));
+        continue;
+      }
+      for (std::size_t i = 0; i < bodies->size(); ++i)
+        bodyDistance_[a] = std::min(bodyDistance_[a], std::abs((*bodies)[i].signedDistance(&ps.x(a, 0))));
+    }
+  }
   const double dmin = 0.25 * ctx.dx;
+  // The acceleration of fluid particle a due to neighbour b: the one pair term of both the
+  // fluid's update and the reaction on a body particle, so the two are exactly opposite.
+  // Pair viscosity mu_a + mu_b: a body particle carries its Viscosity Factor times mu.
+  auto pair = [&](std::size_t a, int b, const Vec<Dim>& rab, double r, const Vec<Dim>& g, Vec<Dim>& acc) {
+    const double muB = bodies ? mu * bodies->viscosityFactor(ps, b) : mu;
+    const double w = ps.mass(b) * (mu + muB) * laplacianWeight<Dim>(rab, r, g, eta2) / (ps.rho(a) * ps.rho(b));
+    double beta = 1.0;
+    if (mirror && ps.kindOf(b) == ParticleKind::Wall)
+      beta = std::min(betaMax_, 1.0 + wallDistance_[b] / std::max(wallDistance_[a], dmin));
+    else if (bodyMirror && ps.kindOf(b) == ParticleKind::Body)
+      beta = std::min(betaMax_, 1.0 + bodyDistance_[b] / std::max(bodyDistance_[a], dmin));
+    for (int d = 0; d < Dim; ++d) acc[d] += w * beta * (u(a, d) - u(b, d));
+  };
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < ps.nOwned; ++a) {
     if (ps.kind(a) != static_cast<int>(ParticleKind::Fluid)) continue;
     Vec<Dim> acc{};
-    nb.forEachNeighbour(a, [&](int b, const Vec<Dim>& rab, double r, const Vec<Dim>& g) {
-      const double w = ps.mass(b) * 2.0 * mu * laplacianWeight<Dim>(rab, r, g, eta2) / (ps.rho(a) * ps.rho(b));
-      if (mirror && ps.kind(b) == static_cast<int>(ParticleKind::Wall)) {
-        const double beta = std::min(betaMax_, 1.0 + wallDistance_[b] / std::max(wallDistance_[a], dmin));
-        for (int d = 0; d < Dim; ++d) acc[d] += w * beta * u(a, d);
-        return;
-      }
-      for (int d = 0; d < Dim; ++d) acc[d] += w * (u(a, d) - u(b, d));
-    });
+    nb.forEachNeighbour(a, [&](int b, const Vec<Dim>& rab, double r, const Vec<Dim>& g) { pair(a, b, rab, r, g, acc); });
     for (int d = 0; d < Dim; ++d) ps.v(a, d) += dt * acc[d];
+  }
+  if (!bodies || ctx.solidForce.extent(0) < ps.nOwned) return;
+  // The reaction on body particles: -m_a times the acceleration each fluid neighbour a got from it.
+#pragma omp parallel for schedule(static)
+  for (std::size_t b = 0; b < ps.nOwned; ++b) {
+    if (ps.kindOf(b) != ParticleKind::Body) continue;
+    Vec<Dim> f{};
+    nb.forEachNeighbour(b, [&](int a, const Vec<Dim>& rba, double r, const Vec<Dim>& gba) {
+      if (ps.solid(a)) return;
+      Vec<Dim> acc{}, rab, gab;
+      for (int d = 0; d < Dim; ++d) {
+        rab[d] = -rba[d];
+        gab[d] = -gba[d];
+      }
+      pair(a, static_cast<int>(b), rab, r, gab, acc);
+      for (int d = 0; d < Dim; ++d) f[d] -= ps.mass(a) * acc[d];
+    });
+    for (int d = 0; d < Dim; ++d) ctx.solidForce(b, d) += f[d];
   }
 }
 

@@ -1,0 +1,63 @@
+<!-- A floating cylinder: D = 0.1 m, density 500 kg/m^3, in water 0.2 m deep in a tank 0.6 m wide.
+     Archimedes puts its centre on the water level (half of it submerged). The pool settles for 1 s
+     around the body held at that draft, then the body is released at t = 0 and must stay there
+     for 5 s: draft within 2 % of D, speed below 1e-3 sqrt(g D) = 0.99 mm/s (compare.py). -->
+<ParameterList name="Scene">
+  <Parameter name="Name" type="string" value="floating_cylinder"/>
+  <ParameterList name="Domain">
+    <Parameter name="Dimension" type="int" value="2"/>
+    <Parameter name="Lower Corner" type="Array(double)" value="{-0.05, -0.05}"/>
+    <Parameter name="Upper Corner" type="Array(double)" value="{0.65, 0.45}"/>
+  </ParameterList>
+  <ParameterList name="Fluid">
+    <Parameter name="Density" type="double" value="1000.0"/>
+    <Parameter name="Viscosity" type="double" value="1.0e-3"/>
+    <Parameter name="Gravity" type="Array(double)" value="{0.0, -9.81}"/>
+  </ParameterList>
+  <ParameterList name="Geometry">
+    <!-- D / dx = 20 -->
+    <Parameter name="Particle Spacing" type="double" value="0.005"/>
+    <ParameterList name="Blocks">
+      <ParameterList name="Water">
+        <Parameter name="Kind" type="string" value="Fluid"/>
+        <Parameter name="Lower Corner" type="Array(double)" value="{0.0, 0.0}"/>
+        <Parameter name="Upper Corner" type="Array(double)" value="{0.6, 0.2}"/>
+      </ParameterList>
+      <ParameterList name="Tank">
+        <Parameter name="Kind" type="string" value="Wall"/>
+        <Parameter name="Lower Corner" type="Array(double)" value="{0.0, 0.0}"/>
+        <Parameter name="Upper Corner" type="Array(double)" value="{0.6, 0.3}"/>
+        <Parameter name="Layers" type="int" value="3"/>
+        <Parameter name="Walled Faces" type="string" value="left right bottom"/>
+      </ParameterList>
+      <ParameterList name="Cylinder">
+        <Parameter name="Kind" type="string" value="Body"/>
+        <Parameter name="Shape" type="string" value="Ellipsoid"/>
+        <Parameter name="Centre" type="Array(double)" value="{0.3, 0.2}"/>
+        <Parameter name="Semi-Axes" type="Array(double)" value="{0.05, 0.05}"/>
+        <Parameter name="Density" type="double" value="500.0"/>
+        <Parameter name="Layout" type="string" value="Conforming"/>
+      </ParameterList>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Physics">
+    <Parameter name="Modules" type="string" value="Body Force, Viscosity, Free Surface, Pressure Projection, Walls"/>
+    <ParameterList name="Body Force">
+      <Parameter name="Ramp Time" type="double" value="0.2"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Time Stepping">
+    <Parameter name="End Time" type="double" value="5.0"/>
+    <Parameter name="Mode" type="string" value="Adaptive"/>
+    <Parameter name="Maximum Time Step" type="double" value="1.0e-3"/>
+    <Parameter name="Settling Time" type="double" value="1.0"/>
+    <Parameter name="Settling Damping Time" type="double" value="0.1"/>
+  </ParameterList>
+  <ParameterList name="Linear Solver">
+    <Parameter name="Include" type="string" value="cg-muelu.xml"/>
+  </ParameterList>
+  <ParameterList name="Output">
+    <Parameter name="Directory" type="string" value="output/floating_cylinder"/>
+    <Parameter name="Snapshot Interval" type="double" value="0.5"/>
+  </ParameterList>
+</ParameterList>

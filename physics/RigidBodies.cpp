@@ -1,0 +1,477 @@
+#include "physics/RigidBodies.hpp"
+
+#include <Teuchos_Array.hpp>
+
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace plunge {
+
+using Teuchos::Array;
+using Teuchos::ParameterList;
+
+namespace {
+template <int Dim>
+Vec<Dim> vecOf(const ParameterList& list, const std::string& name) {
+  const auto& a = list.get<Array<double>>(name);
+  Vec<Dim> v;
+  for (int d = 0; d < Dim; ++d) v[d] = a[d];
+  return v;
+}
+
+Vec3 add(const Vec3& a, const Vec3& b, double s = 1.0) { return {a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]}; }
+Vec3 sub(const Vec3& a, const Vec3& b) { return add(a, b, -1.0); }
+double dot3(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+// "x rotation" -> held velocity components (x y z, rotation about x y z); "rotation" holds every
+// rotation, rx/ry/rz one axis (3D).
+template <int Dim>
+std::array<bool, 6> parseFixed(const std::string& text) {
+  std::array<bool, 6> f{};
+  std::stringstream ss(text);
+  for (std::string w; ss >> w;) {
+    if (w == "x") f[0] = true;
+    else if (w == "y") f[1] = true;
+    else if (Dim == 3 && w == "z") f[2] = true;
+    else if (w == "rotation") f[3] = f[4] = f[5] = true;
+    else if (Dim == 3 && (w == "rx" || w == "ry" || w == "rz")) f[3 + (w[1] - 'x')] = true;
+    else
+      throw std::invalid_argument("Fixed Degrees Of Freedom: unknown word '" + w + "'; allowed: x y " +
+                                  std::string(Dim == 3 ? "z rx ry rz " : "") + "rotation");
+  }
+  return f;
+}
+
+// The surface point of `shape` furthest along the unit direction d (its frame): where the body
+// first meets a level surface when it falls along d.
+template <int Dim>
+Vec<Dim> supportPoint(const Shape<Dim>& shape, const Vec<Dim>& d) {
+  Vec<Dim> s{};
+  if (shape.type == ShapeType::Box) {
+    for (int k = 0; k < Dim; ++k) s[k] = std::abs(d[k]) > 1e-9 ? std::copysign(shape.half[k], d[k]) : 0.0;
+    return s;
+  }
+  double n = 0.0;
+  for (int k = 0; k < Dim; ++k) n += std::pow(shape.half[k] * d[k], 2);
+  n = std::sqrt(n);
+  for (int k = 0; k < Dim; ++k) s[k] = shape.half[k] * shape.half[k] * d[k] / n;
+  return s;
+}
+}  // namespace
+
+template <int Dim>
+std::vector<BodySpec<Dim>> bodySpecs(const ParameterList& scene) {
+  std::vector<BodySpec<Dim>> specs;
+  const auto& blocks = scene.sublist("Geometry").sublist("Blocks");
+  const Vec<Dim> g = vecOf<Dim>(scene.sublist("Fluid"), "Gravity");
+  for (auto it = blocks.begin(); it != blocks.end(); ++it) {
+    const std::string name = blocks.name(it);
+    const auto& b = blocks.sublist(name);
+    if (b.get<std::string>("Kind") != "Body") continue;
+    try {
+      BodySpec<Dim> s;
+      s.name = name;
+      if (b.get<std::string>("Shape") == "Box") {
+        s.shape.type = ShapeType::Box;
+        const Vec<Dim> lo = vecOf<Dim>(b, "Lower Corner"), hi = vecOf<Dim>(b, "Upper Corner");
+        for (int d = 0; d < Dim; ++d) {
+          if (!(hi[d] > lo[d])) throw std::invalid_argument("box has Upper Corner <= Lower Corner on some axis");
+          s.shape.half[d] = 0.5 * (hi[d] - lo[d]);
+          s.centre[d] = 0.5 * (hi[d] + lo[d]);
+        }
+      } else {
+        s.shape.type = ShapeType::Ellipsoid;
+        s.shape.half = vecOf<Dim>(b, "Semi-Axes");
+        s.centre = vecOf<Dim>(b, "Centre");
+        for (int d = 0; d < Dim; ++d)
+          if (!(s.shape.half[d] > 0.0)) throw std::invalid_argument("Semi-Axes must be positive");
+      }
+      const auto& o = b.get<Array<double>>("Orientation");
+      const double deg = M_PI / 180.0;
+      s.orientation = Dim == 2 ? Quaternion::axisAngle({0, 0, 1}, o[0] * deg)
+                               : Quaternion::axisAngle({o[0], o[1], o[2]}, o[3] * deg);
+      if (Dim == 3 && o[0] == 0 && o[1] == 0 && o[2] == 0)
+        throw std::invalid_argument("Orientation: the rotation axis {x, y, z} must not be zero");
+      s.density = b.get<double>("Density");
+      s.viscosityFactor = b.get<double>("Viscosity Factor");
+      s.motion = b.get<std::string>("Motion") == "Prescribed" ? BodyMotion::Prescribed : BodyMotion::Free;
+      s.fixed = parseFixed<Dim>(b.get<std::string>("Fixed Degrees Of Freedom"));
+      s.layout = bodyLayoutFromName(b.get<std::string>("Layout"));
+      s.conformingLayers = b.get<int>("Conforming Layers");
+      s.velocity = to3<Dim>(vecOf<Dim>(b, "Initial Velocity"));
+      const auto& w = b.get<Array<double>>("Initial Angular Velocity");
+      s.angularVelocity = Dim == 2 ? Vec3{0, 0, w[0]} : Vec3{w[0], w[1], w[2]};
+      // The first probe: the lowest surface point (along gravity, or -y without it) at the start.
+      Vec3 down{0, Dim == 2 ? -1.0 : 0.0, Dim == 3 ? -1.0 : 0.0};
+      const double gn = std::sqrt(dot<Dim>(g, g));
+      if (gn > 0) down = to3<Dim>(g), down = {down[0] / gn, down[1] / gn, down[2] / gn};
+      s.probes.push_back(supportPoint<Dim>(s.shape, from3<Dim>(transpose(s.orientation.matrix()) * down)));
+      const auto& p = b.get<Array<double>>("Probes");
+      for (std::size_t k = 0; k + Dim <= p.size(); k += Dim) {
+        Vec<Dim> q;
+        for (int d = 0; d < Dim; ++d) q[d] = p[k + d];
+        s.probes.push_back(q);
+      }
+      specs.push_back(s);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("Geometry/Blocks/" + name + ": " + e.what());
+    }
+  }
+  return specs;
+}
+
+template <int Dim>
+Mat3 RigidBody<Dim>::inertiaWorld() const {
+  const Mat3 R = rotation();
+  return R * inertia * transpose(R);
+}
+
+template <int Dim>
+Vec3 RigidBody<Dim>::velocityAt(const Vec3& x) const {
+  return add(V, cross(Omega, sub(x, X)));
+}
+
+template <int Dim>
+double RigidBody<Dim>::signedDistance(const double* x) const {
+  Vec3 r{};
+  for (int d = 0; d < Dim; ++d) r[d] = x[d] - X[d];
+  const Vec3 s = add(transpose(rotation()) * r, shapeFromCom);
+  return spec.shape.signedDistance(from3<Dim>(s));
+}
+
+template <int Dim>
+Vec3 RigidBody<Dim>::worldPoint(const Vec<Dim>& shapePoint) const {
+  return add(X, rotation() * sub(to3<Dim>(shapePoint), shapeFromCom));
+}
+
+template <int Dim>
+double RigidBody<Dim>::translationalEnergy() const {
+  return 0.5 * mass * dot3(V, V);
+}
+
+template <int Dim>
+double RigidBody<Dim>::rotationalEnergy() const {
+  return 0.5 * dot3(Omega, inertiaWorld() * Omega);
+}
+
+template <int Dim>
+std::string describe(const RigidBody<Dim>& b) {
+  const double rho = b.spec.density, exactMass = rho * b.spec.shape.measure();
+  const auto J = b.spec.shape.secondMoments();
+  std::ostringstream s;
+  s << "body '" << b.spec.name << "': " << b.end - b.begin << " particles ("
+    << (b.spec.layout == BodyLayout::Lattice ? "Lattice" : "Conforming") << "), mass " << b.mass << " kg"
+    << (Dim == 2 ? "/m" : "") << " (shape " << exactMass << ", " << std::showpos << 100.0 * (b.mass / exactMass - 1.0)
+    << std::noshowpos << " %), centre of mass " << std::sqrt(dot3(b.shapeFromCom, b.shapeFromCom))
+    << " m from the shape's centre";
+  // Exact inertia about the shape's centre: I_ii = rho (sum of the other two J).
+  for (int i = Dim == 2 ? 2 : 0; i < 3; ++i) {
+    double exact = 0.0;
+    for (int k = 0; k < Dim; ++k)
+      if (k != i) exact += rho * J[k][k];
+    s << ", I_" << "xyz"[i] << "xyz"[i] << " " << b.inertia[i][i] << " (shape " << exact << ", " << std::showpos
+      << 100.0 * (b.inertia[i][i] / exact - 1.0) << std::noshowpos << " %)";
+  }
+  return s.str();
+}
+
+template <int Dim>
+double RigidBody<Dim>::potentialEnergy(const Vec<Dim>& g) const {
+  return -mass * dot<Dim>(g, from3<Dim>(X));
+}
+
+template <int Dim>
+RigidBodies<Dim>::RigidBodies(std::vector<BodySpec<Dim>> specs, const ParticleSet<Dim>& ps, double dx,
+                              const Vec<Dim>& gravity)
+    : contactDistance_(dx), gravity_(gravity) {
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    RigidBody<Dim> b;
+    b.spec = specs[i];
+    b.begin = ps.size();
+    b.end = 0;
+    for (std::size_t k = 0; k < ps.size(); ++k)
+      if (ps.kindOf(k) == ParticleKind::Body && ps.body(k) == static_cast<int>(i)) {
+        b.begin = std::min(b.begin, k);
+        b.end = k + 1;
+      }
+    if (b.end == 0) throw std::invalid_argument("Geometry/Blocks/" + b.spec.name + ": the body has no particles");
+    // Centre of mass and inertia of the particles, each a cell of its volume (uniform density):
+    // I = sum m (|r|^2 1 - r r^T) + the cells' own m V^(2/Dim) / 6 (exact for full square cells).
+    double volume = 0.0;
+    Vec3 com{};
+    for (std::size_t k = b.begin; k < b.end; ++k) {
+      volume += ps.volume(k);
+      for (int d = 0; d < Dim; ++d) com[d] += ps.volume(k) * ps.x(k, d);
+    }
+    for (int d = 0; d < Dim; ++d) com[d] /= volume;
+    b.mass = b.spec.density * volume;
+    b.X = com;
+    b.q = b.spec.orientation;
+    b.V = b.spec.velocity;
+    b.Omega = b.spec.angularVelocity;
+    const Mat3 Rt = transpose(b.rotation());
+    for (std::size_t k = b.begin; k < b.end; ++k) {
+      Vec3 r{};
+      for (int d = 0; d < Dim; ++d) r[d] = ps.x(k, d) - com[d];
+      const Vec3 l = Rt * r;
+      b.local.push_back(l);
+      const double m = b.spec.density * ps.volume(k), own = m * std::pow(ps.volume(k), 2.0 / Dim) / 6.0;
+      for (int i2 = 0; i2 < 3; ++i2)
+        for (int j = 0; j < 3; ++j)
+          if (Dim == 3 || (i2 == 2 && j == 2))
+            b.inertia[i2][j] += m * ((i2 == j ? dot3(l, l) : 0.0) - l[i2] * l[j]) + (i2 == j ? own : 0.0);
+    }
+    Vec3 c{};
+    for (int d = 0; d < Dim; ++d) c[d] = com[d] - b.spec.centre[d];
+    b.shapeFromCom = Rt * c;
+    b.probePressure.assign(b.spec.probes.size(), 0.0);
+    bodies_.push_back(std::move(b));
+  }
+}
+
+template <int Dim>
+Vec<Dim> RigidBodies<Dim>::shapeFramePosition(std::size_t k, const ParticleSet<Dim>& ps) const {
+  const auto& b = bodies_[ps.body(k)];
+  return from3<Dim>(add(b.local[k - b.begin], b.shapeFromCom));
+}
+
+template <int Dim>
+double RigidBodies<Dim>::viscosityFactor(const ParticleSet<Dim>& ps, int b) const {
+  return ps.kindOf(b) == ParticleKind::Body ? bodies_[ps.body(b)].spec.viscosityFactor : 1.0;
+}
+
+template <int Dim>
+void RigidBodies<Dim>::place(ParticleSet<Dim>& ps, const RigidBody<Dim>& b, const VectorView<Dim>* v0) const {
+  const Mat3 R = b.rotation();
+  for (std::size_t k = b.begin; k < b.end; ++k) {
+    const Vec3 r = R * b.local[k - b.begin];
+    const Vec3 u = add(b.V, cross(b.Omega, r));
+    for (int d = 0; d < Dim; ++d) {
+      ps.x(k, d) = b.X[d] + r[d];
+      ps.v(k, d) = u[d];
+      if (v0) (*v0)(k, d) = u[d];
+    }
+  }
+}
+
+template <int Dim>
+void RigidBodies<Dim>::predict(ParticleSet<Dim>& ps, VectorView<Dim> v0, double dt, bool held) {
+  saved_ = bodies_;
+  for (auto& b : bodies_) {
+    if (held) {
+      // Settling: the body is a fixed solid; its state waits for t = 0.
+      RigidBody<Dim> still = b;
+      still.V = still.Omega = Vec3{};
+      place(ps, still, &v0);
+      continue;
+    }
+    b.X = add(b.X, b.V, dt);
+    b.q = (Quaternion::rotationVector({dt * b.Omega[0], dt * b.Omega[1], dt * b.Omega[2]}) * b.q).normalised();
+    place(ps, b, &v0);
+  }
+}
+
+template <int Dim>
+void RigidBodies<Dim>::sumLoads(const ParticleSet<Dim>& ps, const VectorView<Dim>& solidForce,
+                                RigidBody<Dim>& b) const {
+  b.force = b.torque = Vec3{};
+  for (std::size_t k = b.begin; k < b.end; ++k) {
+    Vec3 f{}, r{};
+    for (int d = 0; d < Dim; ++d) {
+      f[d] = solidForce(k, d);
+      r[d] = ps.x(k, d) - b.X[d];
+    }
+    b.force = add(b.force, f);
+    b.torque = add(b.torque, cross(r, f));
+  }
+}
+
+template <int Dim>
+void RigidBodies<Dim>::advance(RigidBody<Dim>& b, const Vec3& accel, const Vec3& angularAccel, double dt, Vec3& V,
+                               Vec3& Omega) const {
+  // Held components (Fixed Degrees Of Freedom) and prescribed bodies keep their velocity.
+  if (b.spec.motion == BodyMotion::Prescribed) return;
+  for (int d = 0; d < 3; ++d) {
+    if (!b.spec.fixed[d]) V[d] += dt * accel[d];
+    if (!b.spec.fixed[3 + d]) Omega[d] += dt * angularAccel[d];
+  }
+}
+
+template <int Dim>
+void RigidBodies<Dim>::accelerate(ParticleSet<Dim>& ps, const VectorView<Dim>& solidForce,
+                                  const Vec<Dim>& bodyAcceleration, double dt, bool held) {
+  if (held) return;
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    auto& b = bodies_[i];
+    const auto& n = saved_[i];
+    sumLoads(ps, solidForce, b);  // the viscous force so far
+    const Mat3 I = b.inertiaWorld();
+    const Vec3 a = add(to3<Dim>(bodyAcceleration), b.force, 1.0 / b.mass);
+    const Vec3 alpha = inverseInertia(I) * sub(b.torque, cross(n.Omega, I * n.Omega));
+    b.V = n.V;
+    b.Omega = n.Omega;
+    advance(b, a, alpha, dt, b.V, b.Omega);
+    place(ps, b, nullptr);
+  }
+}
+
+template <int Dim>
+void RigidBodies<Dim>::correct(ParticleSet<Dim>& ps, const Neighbourhood<Dim>& nb, const VectorView<Dim>& solidForce,
+                               const Vec<Dim>& bodyAcceleration, double dt, bool held) {
+  if (held) {
+    for (auto& b : bodies_) sumLoads(ps, solidForce, b);
+    return;
+  }
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    auto& b = bodies_[i];
+    const auto& n = saved_[i];
+    sumLoads(ps, solidForce, b);  // pressure + viscous, at the predicted pose
+    const Mat3 I = b.inertiaWorld();
+    const Vec3 a = add(to3<Dim>(bodyAcceleration), b.force, 1.0 / b.mass);
+    const Vec3 alpha = inverseInertia(I) * sub(b.torque, cross(n.Omega, I * n.Omega));
+    b.V = n.V;
+    b.Omega = n.Omega;
+    advance(b, a, alpha, dt, b.V, b.Omega);
+  }
+  contact(ps, nb);
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    auto& b = bodies_[i];
+    const auto& n = saved_[i];
+    for (int d = 0; d < 3; ++d) b.X[d] = n.X[d] + 0.5 * dt * (n.V[d] + b.V[d]);
+    const Vec3 turn = {0.5 * dt * (n.Omega[0] + b.Omega[0]), 0.5 * dt * (n.Omega[1] + b.Omega[1]),
+                       0.5 * dt * (n.Omega[2] + b.Omega[2])};
+    b.q = (Quaternion::rotationVector(turn) * n.q).normalised();
+    place(ps, b, nullptr);
+  }
+}
+
+template <int Dim>
+void RigidBodies<Dim>::contact(const ParticleSet<Dim>& ps, const Neighbourhood<Dim>& nb) {
+  struct Patch {
+    Vec3 normal{}, point{};
+    double weight = 0.0;
+  };
+  const double d0 = contactDistance_;
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    auto& b = bodies_[i];
+    if (b.spec.motion == BodyMotion::Prescribed) continue;
+    std::map<int, Patch> patches;  // by the other solid: -1 walls, else the body index
+    for (std::size_t k = b.begin; k < b.end; ++k)
+      nb.forEachNeighbour(k, [&](int c, const Vec<Dim>& rkc, double r, const Vec<Dim>&) {
+        const ParticleKind kc = ps.kindOf(c);
+        if (r >= d0 || r <= 0.0 || kc == ParticleKind::Fluid) return;
+        const int other = kc == ParticleKind::Wall ? -1 : ps.body(c);
+        if (other == static_cast<int>(i)) return;
+        Patch& p = patches[other];
+        const double w = d0 - r;
+        for (int d = 0; d < Dim; ++d) {
+          p.normal[d] += w * rkc[d] / r;  // from the other solid towards this body
+          p.point[d] += w * ps.x(k, d);
+        }
+        p.weight += w;
+      });
+    for (auto& [other, p] : patches) {
+      const double len = std::sqrt(dot3(p.normal, p.normal));
+      if (len == 0.0) continue;
+      const Vec3 n = {p.normal[0] / len, p.normal[1] / len, p.normal[2] / len};
+      const Vec3 x = {p.point[0] / p.weight, p.point[1] / p.weight, p.point[2] / p.weight};
+      RigidBody<Dim>* o = other >= 0 && bodies_[other].spec.motion == BodyMotion::Free ? &bodies_[other] : nullptr;
+      Vec3 vrel = b.velocityAt(x);
+      if (other >= 0) vrel = sub(vrel, bodies_[other].velocityAt(x));
+      const double vn = dot3(vrel, n);
+      if (vn >= 0.0) continue;  // separating
+      // Impulse J n at x: J = -(1 + e) v_n / (1/M + (r x n) . I^-1 (r x n) [+ the other body's]).
+      auto invMass = [&](const RigidBody<Dim>& body) {
+        const Vec3 rn = cross(sub(x, body.X), n);
+        return 1.0 / body.mass + dot3(rn, inverseInertia(body.inertiaWorld()) * rn);
+      };
+      const double J = -(1.0 + restitution_) * vn / (invMass(b) + (o ? invMass(*o) : 0.0));
+      auto kick = [&](RigidBody<Dim>& body, double s) {
+        const Vec3 dv = {s * J * n[0] / body.mass, s * J * n[1] / body.mass, s * J * n[2] / body.mass};
+        const Vec3 dw = inverseInertia(body.inertiaWorld()) * cross(sub(x, body.X), {s * J * n[0], s * J * n[1], s * J * n[2]});
+        for (int d = 0; d < 3; ++d) {
+          if (!body.spec.fixed[d]) body.V[d] += dv[d];
+          if (!body.spec.fixed[3 + d]) body.Omega[d] += dw[d];
+        }
+      };
+      kick(b, 1.0);
+      if (o) kick(*o, -1.0);
+    }
+  }
+}
+
+template <int Dim>
+void RigidBodies<Dim>::restore(ParticleSet<Dim>& ps) {
+  if (saved_.size() != bodies_.size()) return;
+  bodies_ = saved_;
+  for (const auto& b : bodies_) place(ps, b, nullptr);
+}
+
+template <int Dim>
+void RigidBodies<Dim>::checkNoFluidInside(const ParticleSet<Dim>& ps) const {
+  const double dx = contactDistance_;
+  for (const auto& b : bodies_) {
+    const double reach = b.spec.shape.boundingRadius() + dx + std::sqrt(dot3(b.shapeFromCom, b.shapeFromCom));
+    for (std::size_t a = 0; a < ps.nOwned; ++a) {
+      if (ps.kindOf(a) != ParticleKind::Fluid) continue;
+      double r2 = 0.0;
+      for (int d = 0; d < Dim; ++d) r2 += std::pow(ps.x(a, d) - b.X[d], 2);
+      if (r2 > reach * reach) continue;
+      const double sd = b.signedDistance(&ps.x(a, 0));
+      if (sd >= -0.5 * dx) continue;
+      std::ostringstream msg;
+      msg << "fluid particle " << a << " (global id " << ps.gid(a) << ") at (";
+      for (int e = 0; e < Dim; ++e) msg << (e ? ", " : "") << ps.x(a, e);
+      msg << ") is " << -sd << " m inside the body '" << b.spec.name << "' (it crossed the body's surface layer)";
+      throw std::runtime_error(msg.str());
+    }
+  }
+}
+
+template <int Dim>
+void RigidBodies<Dim>::measureProbes(const ParticleSet<Dim>& ps, const Kernel<Dim>& kernel) {
+  const double R = kernel.supportRadius();
+  for (auto& b : bodies_)
+    for (std::size_t j = 0; j < b.spec.probes.size(); ++j) {
+      const Vec3 P = b.worldPoint(b.spec.probes[j]);
+      double w = 0.0, s = 0.0;
+      for (std::size_t a = 0; a < ps.nOwned; ++a) {
+        if (ps.kindOf(a) != ParticleKind::Fluid) continue;
+        double r2 = 0.0;
+        for (int d = 0; d < Dim; ++d) r2 += std::pow(ps.x(a, d) - P[d], 2);
+        if (r2 >= R * R) continue;
+        const double vw = ps.volume(a) * kernel.W(std::sqrt(r2));
+        w += vw;
+        s += vw * ps.p(a);
+      }
+      // A probe with (almost) no fluid around it is in the air: ambient pressure.
+      b.probePressure[j] = w > 0.1 ? s / w : 0.0;
+    }
+}
+
+template <int Dim>
+double RigidBodies<Dim>::kineticEnergy() const {
+  double e = 0.0;
+  for (const auto& b : bodies_) e += b.translationalEnergy() + b.rotationalEnergy();
+  return e;
+}
+
+template <int Dim>
+double RigidBodies<Dim>::potentialEnergy() const {
+  double e = 0.0;
+  for (const auto& b : bodies_) e += b.potentialEnergy(gravity_);
+  return e;
+}
+
+template std::vector<BodySpec<2>> bodySpecs<2>(const ParameterList&);
+template std::vector<BodySpec<3>> bodySpecs<3>(const ParameterList&);
+template std::string describe<2>(const RigidBody<2>&);
+template std::string describe<3>(const RigidBody<3>&);
+template struct RigidBody<2>;
+template struct RigidBody<3>;
+template class RigidBodies<2>;
+template class RigidBodies<3>;
+
+}  // namespace plunge

@@ -1,0 +1,152 @@
+// Rigid bodies made of SPH particles, moved as a whole (Nair & Tomar 2016, section 3.2).
+//
+// A body's particles take part in the PPE like wall particles (never free-surface corrected,
+// present support for the Nair-Tomar condition); their velocity is the rigid one,
+// u_k = V + Omega x (r_k - R) (Eq. 15), so the divergence rows see the body's motion.
+// The fluid's force on the body is summed from the fluid side of every fluid-body pair (the
+// reaction of the pair terms of the pressure gradient and the viscous force, Eqs. 12-14, 16):
+// what the fluid receives is exactly the opposite, so body + fluid momentum is conserved.
+// Then M dV/dt = F + M g and d(I Omega)/dt = tau, integrated with the fluid's predictor-
+// corrector inside the step (Simulation::step):
+//   predict:    R* = R^n + dt V^n, q* = rot(dt Omega^n) q^n; particles placed rigidly
+//   accelerate: V* = V^n + dt (g + F_visc / M), Omega* likewise      (after the predictor modules)
+//   correct:    V^{n+1} = V^n + dt (g + F / M), F = F_visc + F_p       (after the projection)
+//               R^{n+1} = R^n + dt/2 (V^n + V^{n+1}), q^{n+1} = rot(dt/2 (Omega^n + Omega^{n+1})) q^n
+// Orientation is a quaternion and inertia a tensor (core/RigidMotion.hpp): a 2D body is the z
+// rotation of the same code. Contact with walls and other bodies: an inelastic impulse (below).
+#pragma once
+
+#include "core/Lattice.hpp"
+#include "core/Particles.hpp"
+#include "core/RigidMotion.hpp"
+#include "core/Shape.hpp"
+#include "physics/Neighbourhood.hpp"
+
+#include <Teuchos_ParameterList.hpp>
+
+#include <string>
+#include <vector>
+
+namespace plunge {
+
+enum class BodyMotion { Free, Prescribed };
+
+// A Kind = Body block as the scene gives it.
+template <int Dim>
+struct BodySpec {
+  std::string name;
+  Shape<Dim> shape;
+  BodyLayout layout = BodyLayout::Lattice;
+  int conformingLayers = 0;  // 0: as many as the kernel support reaches, plus one
+  Vec<Dim> centre{};         // the shape's centre [m]
+  Quaternion orientation;    // body frame -> world
+  double density = 1000.0;
+  double viscosityFactor = 1.0;  // body particles' viscosity in the viscous term / the fluid's
+  BodyMotion motion = BodyMotion::Free;
+  std::array<bool, 6> fixed{};  // velocity components held: x y z, rotation about x y z
+  Vec3 velocity{}, angularVelocity{};
+  std::vector<Vec<Dim>> probes;  // body frame, about the shape's centre; the first is the lowest point
+};
+
+// Every Kind = Body block of the scene, in block order (body index = position). Throws
+// std::invalid_argument naming the block for a bad value.
+template <int Dim>
+std::vector<BodySpec<Dim>> bodySpecs(const Teuchos::ParameterList& scene);
+
+template <int Dim>
+struct RigidBody {
+  BodySpec<Dim> spec;
+  std::size_t begin = 0, end = 0;  // its particles in the ParticleSet
+  std::vector<Vec3> local;         // body-frame offsets of its particles from the centre of mass
+  Vec3 shapeFromCom{};             // the centre of mass in the shape's frame (0 for symmetric layouts)
+  double mass = 0.0;               // from the particles: density x their volume
+  Mat3 inertia{};                  // body frame, about the centre of mass (2D: only zz)
+  // State: centre of mass, velocity, angular velocity (world), orientation.
+  Vec3 X{}, V{}, Omega{};
+  Quaternion q;
+  // The last step's loads from the fluid (pressure + viscous; torque about X) and the probes.
+  Vec3 force{}, torque{};
+  std::vector<double> probePressure;
+
+  Mat3 rotation() const { return q.matrix(); }
+  Mat3 inertiaWorld() const;
+  Vec3 velocityAt(const Vec3& x) const;
+  // Signed distance of a world point to the body's surface (< 0 inside).
+  double signedDistance(const double* x) const;
+  // A world point of the body's frame (offset from the shape's centre, as probes are given).
+  Vec3 worldPoint(const Vec<Dim>& shapePoint) const;
+  double translationalEnergy() const;
+  double rotationalEnergy() const;
+  double potentialEnergy(const Vec<Dim>& gravity) const;  // -M g . R
+};
+
+// One line on how the body's particles represent its shape: count, layout, mass, centre of mass and
+// moment(s) of inertia against the exact shape's values.
+template <int Dim>
+std::string describe(const RigidBody<Dim>& body);
+
+template <int Dim>
+class RigidBodies {
+ public:
+  RigidBodies() = default;
+  // `ps` holds the bodies' particles (kind Body, body index = spec index), as buildSceneParticles
+  // made them. Mass properties come from the particles (mass = body density x volume).
+  RigidBodies(std::vector<BodySpec<Dim>> specs, const ParticleSet<Dim>& ps, double dx,
+              const Vec<Dim>& gravity);
+
+  bool empty() const { return bodies_.empty(); }
+  std::size_t size() const { return bodies_.size(); }
+  const RigidBody<Dim>& operator[](std::size_t i) const { return bodies_[i]; }
+  RigidBody<Dim>& operator[](std::size_t i) { return bodies_[i]; }
+
+  // The body-frame position of body particle k (offset from the shape's centre).
+  Vec<Dim> shapeFramePosition(std::size_t k, const ParticleSet<Dim>& ps) const;
+  // Viscosity factor of particle b's body (1 for a non-body particle).
+  double viscosityFactor(const ParticleSet<Dim>& ps, int b) const;
+
+  // The stages of the step. `held`: while the scene settles (t < 0) the bodies stay where they
+  // are, at rest. `x0`/`v0` are r^n, u^n of the step; predict writes the bodies' particles into
+  // ps.x/ps.v and v0 (their rigid u^n at the predicted positions, as the viscous term reads it).
+  void predict(ParticleSet<Dim>& ps, VectorView<Dim> v0, double dt, bool held);
+  void accelerate(ParticleSet<Dim>& ps, const VectorView<Dim>& solidForce, const Vec<Dim>& bodyAcceleration,
+                  double dt, bool held);
+  void correct(ParticleSet<Dim>& ps, const Neighbourhood<Dim>& nb, const VectorView<Dim>& solidForce,
+               const Vec<Dim>& bodyAcceleration, double dt, bool held);
+  // Puts every body's particles at its pose with its rigid velocity.
+  void place(ParticleSet<Dim>& ps) const {
+    for (const auto& b : bodies_) place(ps, b, nullptr);
+  }
+  // Back to the state at the start of the step (a failed step), particles included.
+  void restore(ParticleSet<Dim>& ps);
+  // Throws naming the particle and the body when a fluid particle is inside a body by more than
+  // half a spacing (it crossed the first body layer).
+  void checkNoFluidInside(const ParticleSet<Dim>& ps) const;
+  // Fluid pressure at every probe (Shepard interpolation over the fluid within the kernel support).
+  void measureProbes(const ParticleSet<Dim>& ps, const Kernel<Dim>& kernel);
+  // Kinetic and potential energy of all bodies (-M g . X, g = Fluid/Gravity).
+  double kineticEnergy() const;
+  double potentialEnergy() const;
+  const Vec<Dim>& gravity() const { return gravity_; }
+
+  // The contact rule: a body particle closer than `contactDistance` (dx) to a wall particle or to
+  // another body's particle is in contact; if the bodies approach at the mean contact point along
+  // the mean contact normal, an impulse removes (1 + e) of that approach speed (e = 0: inelastic).
+  double contactDistance() const { return contactDistance_; }
+  void setContact(double distance, double restitution) {
+    contactDistance_ = distance;
+    restitution_ = restitution;
+  }
+
+ private:
+  void place(ParticleSet<Dim>& ps, const RigidBody<Dim>& b, const VectorView<Dim>* v0) const;
+  void contact(const ParticleSet<Dim>& ps, const Neighbourhood<Dim>& nb);
+  void sumLoads(const ParticleSet<Dim>& ps, const VectorView<Dim>& solidForce, RigidBody<Dim>& b) const;
+  void advance(RigidBody<Dim>& b, const Vec3& accel, const Vec3& angularAccel, double dt, Vec3& V, Vec3& Omega) const;
+
+  std::vector<RigidBody<Dim>> bodies_;
+  std::vector<RigidBody<Dim>> saved_;  // the state at the start of the step
+  double contactDistance_ = 0.0, restitution_ = 0.0;
+  Vec<Dim> gravity_{};
+};
+
+}  // namespace plunge

@@ -1,0 +1,171 @@
+// Rigid bodies: the shape abstraction (signed distance, normals, layouts and their mass
+// properties), the body's own integration (free flight is exact for the predictor-corrector), the
+// exact exchange of momentum with the fluid, and the set-up checks of a Kind = Body block.
+#include "core/Shape.hpp"
+#include "io/Scene.hpp"
+#include "physics/Simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <string>
+
+using namespace plunge;
+
+namespace {
+std::string data(const std::string& name) { return std::string(PLUNGE_SOURCE_DIR) + "/test/data/" + name; }
+std::string example(const std::string& name) {
+  return std::string(PLUNGE_SOURCE_DIR) + "/examples/" + name + "/scene.xml";
+}
+
+Shape<2> ellipse(double a, double b) { return {ShapeType::Ellipsoid, {a, b}}; }
+
+double total(const std::vector<LayoutPoint<2>>& pts, int power) {
+  double s = 0.0;
+  for (const auto& p : pts) s += p.volume * std::pow(p.x[0] * p.x[0] + p.x[1] * p.x[1], power / 2.0);
+  return s;
+}
+}  // namespace
+
+TEST(Shape, SignedDistanceOfCircleBoxAndEllipse) {
+  const Shape<2> circle = ellipse(0.5, 0.5), box{ShapeType::Box, {1.0, 0.5}};
+  EXPECT_DOUBLE_EQ(circle.signedDistance({1.0, 0.0}), 0.5);
+  EXPECT_DOUBLE_EQ(circle.signedDistance({0.0, 0.0}), -0.5);
+  EXPECT_DOUBLE_EQ(box.signedDistance({2.0, 0.0}), 1.0);
+  EXPECT_DOUBLE_EQ(box.signedDistance({0.0, 0.1}), -0.4);
+  EXPECT_DOUBLE_EQ(box.signedDistance({2.0, 1.5}), std::sqrt(2.0));
+  const auto nb = box.outwardNormal({0.2, -0.45});
+  EXPECT_DOUBLE_EQ(nb[0], 0.0);
+  EXPECT_DOUBLE_EQ(nb[1], -1.0);
+
+  // Ellipse 2 x 1: points at distance d along the normal of a surface point, inside (d > -r_min,
+  // r_min = b^2 / a = 0.5) and outside, in every quadrant.
+  const Shape<2> e = ellipse(2.0, 1.0);
+  double worst = 0.0;
+  for (int k = 0; k < 24; ++k) {
+    const double t = 2.0 * M_PI * (k + 0.3) / 24;
+    const Vec<2> s{2.0 * std::cos(t), std::sin(t)};
+    Vec<2> n{s[0] / 4.0, s[1] / 1.0};
+    const double len = std::hypot(n[0], n[1]);
+    n = {n[0] / len, n[1] / len};
+    for (double d : {-0.4, -0.1, 0.0, 0.3, 1.5}) {
+      const Vec<2> x{s[0] + d * n[0], s[1] + d * n[1]};
+      worst = std::max(worst, std::abs(e.signedDistance(x) - d));
+      const auto m = e.outwardNormal(x);
+      worst = std::max(worst, std::hypot(m[0] - n[0], m[1] - n[1]));
+    }
+  }
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_NEAR(e.signedDistance({0.0, 0.0}), -1.0, 1e-12);
+}
+
+TEST(Shape, ConformingLayoutCarriesTheExactAreaAndFollowsTheSurface) {
+  const double R = 0.5, dx = 0.05;
+  const Shape<2> circle = ellipse(R, R);
+  const auto pts = circle.conformingLayout(dx, 4);
+  const double area = total(pts, 0), I = total(pts, 2);
+  EXPECT_NEAR(area, M_PI * R * R, 1e-12);
+  Vec<2> com{};
+  for (const auto& p : pts)
+    for (int d = 0; d < 2; ++d) com[d] += p.volume * p.x[d] / area;
+  EXPECT_LT(std::hypot(com[0], com[1]), 1e-12 * R);
+  // The outer ring lies on the circle of radius R - dx/2, one particle per spacing.
+  int outer = 0;
+  for (const auto& p : pts)
+    if (std::abs(std::hypot(p.x[0], p.x[1]) - (R - 0.5 * dx)) < 1e-9) ++outer;
+  EXPECT_EQ(outer, std::lround(2 * M_PI * (R - 0.5 * dx) / dx));
+  // Second moment (point masses): the ring quadrature misses O(dx^2) of each band's own moment.
+  const double exact = M_PI * std::pow(R, 4) / 2;
+  std::cout << "conforming circle R/dx = " << R / dx << ": " << pts.size() << " particles, area error "
+            << area / (M_PI * R * R) - 1 << ", point-mass second moment error " << I / exact - 1 << "\n";
+  EXPECT_LT(std::abs(I / exact - 1), 2.0 * std::pow(dx / R, 2));
+
+  // An ellipse of aspect ratio 2 keeps its area too.
+  const Shape<2> e = ellipse(0.4, 0.2);
+  EXPECT_NEAR(total(e.conformingLayout(dx, 4), 0), M_PI * 0.4 * 0.2, 1e-12);
+}
+
+TEST(Shape, LatticeLayoutIsAStaircaseWithinHalfASpacing) {
+  const double R = 0.5, dx = 0.05;
+  const auto pts = ellipse(R, R).latticeLayout(Lattice::square(dx));
+  // Every lattice point inside, none outside: the area error is bounded by the perimeter times dx/2.
+  const double err = std::abs(total(pts, 0) / (M_PI * R * R) - 1);
+  std::cout << "lattice circle R/dx = " << R / dx << ": " << pts.size() << " particles, area error " << err << "\n";
+  EXPECT_LT(err, (2 * M_PI * R * 0.5 * dx) / (M_PI * R * R));
+  for (const auto& p : pts) EXPECT_LT(std::hypot(p.x[0], p.x[1]), R);
+}
+
+// Away from the fluid the body is a projectile: the predictor-corrector integrates constant
+// gravity exactly (R^{n+1} = R^n + dt (V^n + V^{n+1}) / 2) and a constant spin to round-off.
+TEST(RigidBody, FreeFlightIsExact) {
+  const auto scene = loadScene(data("body_free_fall.xml"), {"Time Stepping/Maximum Steps=100"});
+  Simulation<2> sim(*scene.params);
+  ASSERT_EQ(sim.bodies().size(), 1u);
+  const Vec3 X0 = sim.bodies()[0].X;
+  while (!sim.finished()) sim.step();
+  const auto& b = sim.bodies()[0];
+  const double t = sim.time(), g = -9.81;
+  EXPECT_NEAR(t, 0.1, 1e-12);
+  EXPECT_NEAR(b.X[0], X0[0] + 1.0 * t, 1e-12);
+  EXPECT_NEAR(b.X[1], X0[1] + 2.0 * t + 0.5 * g * t * t, 1e-12);
+  EXPECT_NEAR(b.V[1], 2.0 + g * t, 1e-12);
+  EXPECT_NEAR(b.Omega[2], 5.0, 1e-12);
+  EXPECT_NEAR(b.q.angleZ(), 5.0 * t, 1e-12);
+  EXPECT_NEAR(b.force[1], 0.0, 1e-12);  // no fluid within reach
+  // Its particles moved with it, rigidly: each at X + R(angle) (its offset at the start).
+  const auto& ps = sim.particles();
+  const double c = std::cos(5.0 * t), s = std::sin(5.0 * t);
+  double worst = 0.0;
+  for (std::size_t k = b.begin; k < b.end; ++k) {
+    const Vec3& l = b.local[k - b.begin];
+    worst = std::max(worst, std::abs(ps.x(k, 0) - (b.X[0] + c * l[0] - s * l[1])));
+    worst = std::max(worst, std::abs(ps.v(k, 1) - (b.V[1] + 5.0 * (c * l[0] - s * l[1]))));
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
+// Body + fluid linear momentum in a periodic box without gravity: the body receives exactly the
+// opposite of each pressure and viscous pair term the fluid gets from it, and the symmetric
+// gradient and the Morris viscosity are antisymmetric between fluid pairs, so the total is
+// constant to round-off whatever the solver's tolerance.
+TEST(RigidBody, MomentumIsConserved) {
+  const auto scene = loadScene(data("body_periodic_box.xml"));
+  Simulation<2> sim(*scene.params);
+  auto momentum = [&] {
+    const auto& ps = sim.particles();
+    Vec3 P = sim.bodies()[0].V;
+    for (int d = 0; d < 3; ++d) P[d] *= sim.bodies()[0].mass;
+    for (std::size_t a = 0; a < ps.nOwned; ++a)
+      if (ps.kindOf(a) == ParticleKind::Fluid)
+        for (int d = 0; d < 2; ++d) P[d] += ps.mass(a) * ps.v(a, d);
+    return P;
+  };
+  const Vec3 P0 = momentum(), V0 = sim.bodies()[0].V;
+  while (!sim.finished()) sim.step();
+  const Vec3 P = momentum(), V = sim.bodies()[0].V;
+  const double scale = std::hypot(P0[0], P0[1]);
+  std::cout << "body + fluid momentum after " << sim.stepCount() << " steps: (" << P[0] << ", " << P[1]
+            << ") from (" << P0[0] << ", " << P0[1] << "); body velocity (" << V[0] << ", " << V[1] << ") from ("
+            << V0[0] << ", " << V0[1] << ")\n";
+  EXPECT_LT(std::hypot(P[0] - P0[0], P[1] - P0[1]), 1e-11 * scale);
+  // The exchange is real: the body has given a good part of its momentum to the water.
+  EXPECT_LT(V[0], 0.9 * V0[0]);
+}
+
+TEST(RigidBody, SetUpRefusesBodiesThatDoNotFit) {
+  auto expectRefused = [](const std::vector<std::string>& overrides, const std::string& part) {
+    const auto scene = loadScene(example("greenhow_lin"), overrides);
+    try {
+      Simulation<2> sim(*scene.params);
+      ADD_FAILURE() << "accepted: " << part;
+    } catch (const std::invalid_argument& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find("Geometry/Blocks/Cylinder"), std::string::npos) << msg;
+      EXPECT_NE(msg.find(part), std::string::npos) << msg;
+    }
+  };
+  expectRefused({"Geometry/Blocks/Cylinder/Centre={0.03, 0.355}"}, "overlaps a wall");
+  expectRefused({"Geometry/Blocks/Cylinder/Centre={0.5, 0.87}"}, "outside the Domain");
+  expectRefused({"Geometry/Blocks/Cylinder/Semi-Axes={0.055, 0.006}"}, "thinner than the kernel support");
+}
