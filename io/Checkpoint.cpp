@@ -29,8 +29,8 @@ Handle stringType(std::size_t size) {
 }
 
 // /bodies/state: one row per body: centre of mass (3), velocity (3), angular velocity (3),
-// orientation quaternion w x y z (4).
-const hsize_t kBodyStateColumns = 13;
+// orientation quaternion w x y z (4), the fluid's stabilised linear and angular acceleration (3 + 3).
+const hsize_t kBodyStateColumns = 19;
 
 template <int Dim>
 std::vector<double> bodyState(const RigidBodies<Dim>& bodies) {
@@ -39,6 +39,7 @@ std::vector<double> bodyState(const RigidBodies<Dim>& bodies) {
     const auto& b = bodies[i];
     for (const auto* v : {&b.X, &b.V, &b.Omega}) s.insert(s.end(), v->begin(), v->end());
     s.insert(s.end(), {b.q.w, b.q.x, b.q.y, b.q.z});
+    for (const auto* v : {&b.A, &b.Alpha}) s.insert(s.end(), v->begin(), v->end());
   }
   return s;
 }
@@ -287,6 +288,8 @@ void readCheckpoint(const std::string& path, Simulation<Dim>& sim) {
       b.X[d] = r[d];
       b.V[d] = r[3 + d];
       b.Omega[d] = r[6 + d];
+      b.A[d] = r[13 + d];
+      b.Alpha[d] = r[16 + d];
     }
     b.q = {r[9], r[10], r[11], r[12]};
   }

@@ -11,9 +11,10 @@
 //   /particles/mass, rho, p   n float64
 //   /particles/kind, body     n int32
 //   /particles/gid            n int64
-//   /bodies/state        scenes with rigid bodies: n_bodies x 13 float64, per body its centre of
-//                        mass (3), velocity (3), angular velocity (3) and orientation quaternion
-//                        w, x, y, z (4). Readers ignore groups they do not know, so version-1
+//   /bodies/state        scenes with rigid bodies: n_bodies x 19 float64, per body its centre of
+//                        mass (3), velocity (3), angular velocity (3), orientation quaternion
+//                        w, x, y, z (4) and the fluid's part of the linear and angular
+//                        acceleration, as stabilised (3 + 3; physics/RigidBodies.hpp). Readers ignore groups they do not know, so version-1
 //                        checkpoints without bodies read as before.
 // Everything else a step uses (neighbour lists, PPE graph, preconditioner) is rebuilt from these.
 #pragma once

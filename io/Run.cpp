@@ -138,7 +138,7 @@ const char* const kDiagnosticsHeader =
     "step,time,dt,ppe_iterations,ppe_residual,max_speed,fluid_ke,fluid_pe,volume,"
     "t_neighbours,t_assembly,t_precond,t_solve,t_other,body_ke,body_pe,total_energy";
 
-// bodies.csv: one row per body per step. In 2D z, vz, wx, wy, fz, tx, ty are 0 and forces,
+// bodies.csv: one row per body per step, from step 0 (the start). In 2D z, vz, wx, wy, fz, tx, ty are 0 and forces,
 // torques and energies are per metre of depth; p_probe is the lowest surface point's probe,
 // p_probe_1... the block's further Probes (empty where a body has fewer).
 template <int Dim>
@@ -288,6 +288,7 @@ int run(const SceneInput& scene, const RunOptions& options) {
   if (!sim.bodies().empty()) {
     bodiesCsv = openStepCsv(dir / "bodies.csv", bodiesHeader(sim.bodies()), restart, sim.stepCount());
     bodiesCsv << std::setprecision(10);
+    if (!restart) writeBodyRows(bodiesCsv, sim);  // step 0: the bodies as the scene places them
   }
   const double snapInterval = out.get<double>("Snapshot Interval");
   const int snapEvery = out.get<int>("Snapshot Every Steps");

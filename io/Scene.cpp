@@ -277,6 +277,19 @@ RCP<const ParameterList> sceneValidParameters() {
            "particle is in contact: an impulse at the mean contact point along the mean contact normal "
            "removes the approach speed there",
            atLeast(0.0, 5.0));
+    rb.set("Added Mass Stabilisation", 1.0,
+           "c of (M + m~) A^{n+1} = F + m~ A^n for the fluid's force F on a body, m~ = c max(0, rho_water V - M) "
+           "(the water it displaces beyond its own mass): damps the step-to-step oscillation of the Solid "
+           "coupling once the added mass exceeds the body's mass (light bodies); a steady force, gravity and "
+           "bodies as dense as the water are unchanged; 0: plain explicit update",
+           atLeast(0.0, 10.0));
+    rb.set("Pressure Coupling", "Solid",
+           "How body particles take part in the pressure equation. Solid (the paper): like wall particles "
+           "with the body's rigid velocity, never free-surface corrected; explicit, light bodies need the Added "
+           "Mass Stabilisation. Passive Fluid (Koshizuka et al. 1998): as fluid of the body's density with "
+           "u* = u^n + dt g (implicit added mass), but the PPE lets the body deform: the Greenhow & Lin "
+           "cylinder went 11 % of D deeper than with Solid (examples/greenhow_lin/README.md)",
+           oneOf({"Solid", "Passive Fluid"}));
     rb.set("Contact Restitution", 0.0, "Fraction of the approach speed a contact returns (0: inelastic)",
            atLeast(0.0, 1.0));
 

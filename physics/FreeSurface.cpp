@@ -96,7 +96,8 @@ FreeSurfaceCondition<Dim>::FreeSurfaceCondition(const FreeSurfaceSettings& s, co
 
 template <int Dim>
 void FreeSurfaceCondition<Dim>::classify(const Neighbourhood<Dim>& nb, double rho0,
-                                         std::vector<SurfaceRow>& rows, std::vector<double>* missing) const {
+                                         std::vector<SurfaceRow>& rows, std::vector<double>* missing,
+                                         bool bodiesAsFluid) const {
   const std::size_t n = nb.rows();
   rows.assign(n, SurfaceRow::Interior);
   const auto method = settings_.method;
@@ -119,7 +120,9 @@ void FreeSurfaceCondition<Dim>::classify(const Neighbourhood<Dim>& nb, double rh
   const SurfaceRow mark =
       method == FreeSurfaceMethod::NairTomar ? SurfaceRow::Corrected : SurfaceRow::Dirichlet;
   for (std::size_t a = 0; a < n; ++a)
-    if (nb.particles.kindOf(a) == ParticleKind::Fluid && indicator(a) < threshold_) rows[a] = mark;
+    if ((nb.particles.kindOf(a) == ParticleKind::Fluid || (bodiesAsFluid && nb.particles.kindOf(a) == ParticleKind::Body)) &&
+        indicator(a) < threshold_)
+      rows[a] = mark;
 
   const double width = settings_.transitionWidth;
   if (method != FreeSurfaceMethod::NairTomar || width <= 0.0 || missing == nullptr) return;

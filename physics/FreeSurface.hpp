@@ -79,8 +79,9 @@ class FreeSurfaceCondition {
   // value K (S = threshold - w): `missing` (resized to the rows) receives s (K - sum_b V_b F_ab),
   // s = (threshold - S) / w, so the PPE changes continuously as a particle drifts across the
   // threshold instead of jumping.
+  // `bodiesAsFluid`: body particles are classified too (Rigid Bodies/Pressure Coupling = Passive Fluid).
   void classify(const Neighbourhood<Dim>& nb, double rho0, std::vector<SurfaceRow>& rows,
-                std::vector<double>* missing = nullptr) const;
+                std::vector<double>* missing = nullptr, bool bodiesAsFluid = false) const;
 
  private:
   FreeSurfaceSettings settings_;

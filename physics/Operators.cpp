@@ -193,12 +193,13 @@ struct GradientPairs {
   GradientForm bulk, surface;
   const std::vector<unsigned char>& mask;
   const TensorView<Dim>& L;
-  bool dryWallsAreAir;
+  bool dryWallsAreAir, passiveBodies;
 
   GradientForm formOf(std::size_t a) const { return (!mask.empty() && mask[a]) ? surface : bulk; }
   bool term(std::size_t a, int b, GradientForm form, const Vec<Dim>& g, Vec<Dim>& out) const {
     const double rhoA = ps.rho(a), pA = p(a);
-    if (dryWallsAreAir && form == GradientForm::Symmetric && !ps.solid(a) && ps.solid(b) && p(b) <= 0.0)
+    if (dryWallsAreAir && form == GradientForm::Symmetric && !ps.solid(a) && p(b) <= 0.0 &&
+        (ps.kindOf(b) == ParticleKind::Wall || (ps.kindOf(b) == ParticleKind::Body && !passiveBodies)))
       return false;
     double w = 0.0;
     Vec<Dim> gb = g;
@@ -227,9 +228,9 @@ void requireL(GradientForm bulk, GradientForm surface, const TensorView<Dim>& L,
 template <int Dim>
 void gradient(const Neighbourhood<Dim>& nb, const ScalarView& p, GradientForm bulk,
               GradientForm surface, const std::vector<unsigned char>& surfaceMask,
-              const TensorView<Dim>& L, VectorView<Dim> out, bool dryWallsAreAir) {
+              const TensorView<Dim>& L, VectorView<Dim> out, bool dryWallsAreAir, bool passiveBodies) {
   requireL<Dim>(bulk, surface, L, nb.rows());
-  const GradientPairs<Dim> pairs{nb.particles, p, bulk, surface, surfaceMask, L, dryWallsAreAir};
+  const GradientPairs<Dim> pairs{nb.particles, p, bulk, surface, surfaceMask, L, dryWallsAreAir, passiveBodies};
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < nb.rows(); ++a) {
     const GradientForm form = pairs.formOf(a);
@@ -245,10 +246,11 @@ void gradient(const Neighbourhood<Dim>& nb, const ScalarView& p, GradientForm bu
 template <int Dim>
 void pressureForceOnBodies(const Neighbourhood<Dim>& nb, const ScalarView& p, GradientForm bulk,
                            GradientForm surface, const std::vector<unsigned char>& surfaceMask,
-                           const TensorView<Dim>& L, VectorView<Dim> out, bool dryWallsAreAir) {
+                           const TensorView<Dim>& L, VectorView<Dim> out, bool dryWallsAreAir,
+                           bool passiveBodies) {
   requireL<Dim>(bulk, surface, L, nb.rows());
   const auto& ps = nb.particles;
-  const GradientPairs<Dim> pairs{ps, p, bulk, surface, surfaceMask, L, dryWallsAreAir};
+  const GradientPairs<Dim> pairs{ps, p, bulk, surface, surfaceMask, L, dryWallsAreAir, passiveBodies};
 #pragma omp parallel for schedule(static)
   for (std::size_t b = 0; b < nb.rows(); ++b) {
     if (ps.kindOf(b) != ParticleKind::Body) continue;
@@ -305,10 +307,10 @@ void laplacian(const Neighbourhood<Dim>& nb, const ScalarView& p, ScalarView out
                               const TensorView<D>&, ScalarView);                                 \
   template void gradient<D>(const Neighbourhood<D>&, const ScalarView&, GradientForm,            \
                             GradientForm, const std::vector<unsigned char>&,                     \
-                            const TensorView<D>&, VectorView<D>, bool);                          \
+                            const TensorView<D>&, VectorView<D>, bool, bool);                    \
   template void pressureForceOnBodies<D>(const Neighbourhood<D>&, const ScalarView&, GradientForm,  \
                                          GradientForm, const std::vector<unsigned char>&,        \
-                                         const TensorView<D>&, VectorView<D>, bool);             \
+                                         const TensorView<D>&, VectorView<D>, bool, bool);       \
   template void velocityGradient<D>(const Neighbourhood<D>&, const VectorView<D>&, const TensorView<D>&, \
                                     TensorView<D>);                                              \
   template void laplacian<D>(const Neighbourhood<D>&, const ScalarView&, ScalarView, double);

@@ -67,11 +67,13 @@ void divergence(const Neighbourhood<Dim>& nb, const VectorView<Dim>& u, Divergen
 // free-surface condition corrects); mask may be empty. `L` for GradientForm::Corrected only.
 // dryWallsAreAir: in the Symmetric form of a fluid particle, solid (wall and body) neighbours at
 // ambient pressure (p <= 0: above the water, or left by it) are skipped like the missing neighbours
-// of the free surface, instead of pushing with the particle's own pressure p_a.
+// of the free surface, instead of pushing with the particle's own pressure p_a. passiveBodies: body
+// particles are fluid in the PPE (Rigid Bodies/Pressure Coupling = Passive Fluid), never skipped.
 template <int Dim>
 void gradient(const Neighbourhood<Dim>& nb, const ScalarView& p, GradientForm bulk,
               GradientForm surface, const std::vector<unsigned char>& surfaceMask,
-              const TensorView<Dim>& L, VectorView<Dim> out, bool dryWallsAreAir = false);
+              const TensorView<Dim>& L, VectorView<Dim> out, bool dryWallsAreAir = false,
+              bool passiveBodies = false);
 
 // The reaction of the fluid's pressure gradient on solid particles: for every body particle b,
 // out(b) += sum over its fluid neighbours a of m_a/rho_a x (the term of b in a's gradient, with a's
@@ -80,7 +82,8 @@ void gradient(const Neighbourhood<Dim>& nb, const ScalarView& p, GradientForm bu
 template <int Dim>
 void pressureForceOnBodies(const Neighbourhood<Dim>& nb, const ScalarView& p, GradientForm bulk,
                            GradientForm surface, const std::vector<unsigned char>& surfaceMask,
-                           const TensorView<Dim>& L, VectorView<Dim> out, bool dryWallsAreAir = false);
+                           const TensorView<Dim>& L, VectorView<Dim> out, bool dryWallsAreAir = false,
+                           bool passiveBodies = false);
 
 // Velocity gradient out(a, i, j) = du_i/dx_j = sum_b V_b (u_b,i - u_a,i) (L_a grad_a W_ab)_j,
 // exact for linear u (renormalised, Bonet & Lok 1999).

@@ -61,6 +61,10 @@ Vec<Dim> supportPoint(const Shape<Dim>& shape, const Vec<Dim>& d) {
 }
 }  // namespace
 
+bool passiveBodyCoupling(const ParameterList& scene) {
+  return scene.sublist("Rigid Bodies").get<std::string>("Pressure Coupling") == "Passive Fluid";
+}
+
 template <int Dim>
 std::vector<BodySpec<Dim>> bodySpecs(const ParameterList& scene) {
   std::vector<BodySpec<Dim>> specs;
@@ -274,6 +278,15 @@ void RigidBodies<Dim>::predict(ParticleSet<Dim>& ps, VectorView<Dim> v0, double 
 }
 
 template <int Dim>
+void RigidBodies<Dim>::predictVelocity(ParticleSet<Dim>& ps, const Vec<Dim>& bodyAcceleration, double dt,
+                                       bool held) const {
+  if (held) return;
+  for (const auto& b : bodies_)
+    for (std::size_t k = b.begin; k < b.end; ++k)
+      for (int d = 0; d < Dim; ++d) ps.v(k, d) += dt * bodyAcceleration[d];
+}
+
+template <int Dim>
 void RigidBodies<Dim>::sumLoads(const ParticleSet<Dim>& ps, const VectorView<Dim>& solidForce,
                                 RigidBody<Dim>& b) const {
   b.force = b.torque = Vec3{};
@@ -300,41 +313,36 @@ void RigidBodies<Dim>::advance(RigidBody<Dim>& b, const Vec3& accel, const Vec3&
 }
 
 template <int Dim>
-void RigidBodies<Dim>::accelerate(ParticleSet<Dim>& ps, const VectorView<Dim>& solidForce,
-                                  const Vec<Dim>& bodyAcceleration, double dt, bool held) {
-  if (held) return;
-  for (std::size_t i = 0; i < bodies_.size(); ++i) {
-    auto& b = bodies_[i];
-    const auto& n = saved_[i];
-    sumLoads(ps, solidForce, b);  // the viscous force so far
-    const Mat3 I = b.inertiaWorld();
-    const Vec3 a = add(to3<Dim>(bodyAcceleration), b.force, 1.0 / b.mass);
-    const Vec3 alpha = inverseInertia(I) * sub(b.torque, cross(n.Omega, I * n.Omega));
-    b.V = n.V;
-    b.Omega = n.Omega;
-    advance(b, a, alpha, dt, b.V, b.Omega);
-    place(ps, b, nullptr);
-  }
-}
-
-template <int Dim>
 void RigidBodies<Dim>::correct(ParticleSet<Dim>& ps, const Neighbourhood<Dim>& nb, const VectorView<Dim>& solidForce,
                                const Vec<Dim>& bodyAcceleration, double dt, bool held) {
-  if (held) {
-    for (auto& b : bodies_) sumLoads(ps, solidForce, b);
-    return;
-  }
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     auto& b = bodies_[i];
     const auto& n = saved_[i];
     sumLoads(ps, solidForce, b);  // pressure + viscous, at the predicted pose
-    const Mat3 I = b.inertiaWorld();
-    const Vec3 a = add(to3<Dim>(bodyAcceleration), b.force, 1.0 / b.mass);
-    const Vec3 alpha = inverseInertia(I) * sub(b.torque, cross(n.Omega, I * n.Omega));
+    const Mat3 I = b.inertiaWorld(), Iinv = inverseInertia(I);
+    // Added-mass stabilisation of the fluid's part of the acceleration, F / M and I^-1 tau:
+    // (M + m~) A^{n+1} = F + m~ A^n with m~ = c max(0, rho_fluid V - M), c times the mass of water
+    // the body displaces beyond its own (the rotation likewise with its inertia). The fluid's force lags the body's
+    // acceleration by a step (it reacts to the velocity the PPE saw), so the explicit update A = F/M
+    // alternates and grows once the added mass m_a exceeds M; with m~ >= m_a / 2 it is damped, with
+    // m~ = m_a it gives the coupled acceleration at once, and a steady force is unchanged, as is
+    // gravity (free flight stays exact). The body's momentum then differs from the impulse the
+    // fluid gave by m~ dt (A^N - A^0): bounded, not a drift. Held bodies keep the filter running,
+    // so that a release starts from the settled force.
+    const double k = addedMassFactor_ * std::max(0.0, fluidDensity_ / b.spec.density - 1.0);  // m~ / M
+    const Vec3 phi = Iinv * b.torque;
+    for (int d = 0; d < 3; ++d) {
+      b.A[d] = (b.force[d] / b.mass + k * n.A[d]) / (1.0 + k);
+      b.Alpha[d] = (phi[d] + k * n.Alpha[d]) / (1.0 + k);
+    }
+    if (held) continue;
+    const Vec3 a = add(to3<Dim>(bodyAcceleration), b.A);
+    const Vec3 alpha = sub(b.Alpha, Iinv * cross(n.Omega, I * n.Omega));
     b.V = n.V;
     b.Omega = n.Omega;
     advance(b, a, alpha, dt, b.V, b.Omega);
   }
+  if (held) return;
   contact(ps, nb);
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     auto& b = bodies_[i];

@@ -8,10 +8,13 @@
 // what the fluid receives is exactly the opposite, so body + fluid momentum is conserved.
 // Then M dV/dt = F + M g and d(I Omega)/dt = tau, integrated with the fluid's predictor-
 // corrector inside the step (Simulation::step):
-//   predict:    R* = R^n + dt V^n, q* = rot(dt Omega^n) q^n; particles placed rigidly
-//   accelerate: V* = V^n + dt (g + F_visc / M), Omega* likewise      (after the predictor modules)
+//   predict:    R* = R^n + dt V^n, q* = rot(dt Omega^n) q^n; particles placed rigidly with u^n
 //   correct:    V^{n+1} = V^n + dt (g + F / M), F = F_visc + F_p       (after the projection)
 //               R^{n+1} = R^n + dt/2 (V^n + V^{n+1}), q^{n+1} = rot(dt/2 (Omega^n + Omega^{n+1})) q^n
+// The projection sees the body at u^n (not at u^n + dt g, as the fluid's u*): the fluid's pressure
+// then carries exactly the load of the body's acceleration, so a body in equilibrium (floating)
+// stays there; with g in the body's predicted velocity the PPE added an impulsive (added-mass)
+// pressure m_a g that kicked a released floating cylinder upwards at 0.6 g dt (measured).
 // Orientation is a quaternion and inertia a tensor (core/RigidMotion.hpp): a 2D body is the z
 // rotation of the same code. Contact with walls and other bodies: an inelastic impulse (below).
 #pragma once
@@ -48,6 +51,14 @@ struct BodySpec {
   std::vector<Vec<Dim>> probes;  // body frame, about the shape's centre; the first is the lowest point
 };
 
+// Rigid Bodies/Pressure Coupling: how body particles take part in the PPE.
+//   Solid (the paper): like wall particles, with the rigid velocity u^n; never free-surface corrected.
+//   Passive Fluid (Koshizuka et al. 1998, "passively moving solid"): as fluid of the body's density
+//   with u* = u^n + dt g, classified by the free-surface condition like fluid. The PPE then solves
+//   for the body's and the water's acceleration together (the added mass is implicit), which keeps
+//   light bodies stable; Solid is explicit and oscillates once the added mass exceeds the body's.
+bool passiveBodyCoupling(const Teuchos::ParameterList& scene);
+
 // Every Kind = Body block of the scene, in block order (body index = position). Throws
 // std::invalid_argument naming the block for a bad value.
 template <int Dim>
@@ -64,6 +75,7 @@ struct RigidBody {
   // State: centre of mass, velocity, angular velocity (world), orientation.
   Vec3 X{}, V{}, Omega{};
   Quaternion q;
+  Vec3 A{}, Alpha{};  // the fluid's part of the acceleration, F/M and I^-1 tau, stabilised (correct())
   // The last step's loads from the fluid (pressure + viscous; torque about X) and the probes.
   Vec3 force{}, torque{};
   std::vector<double> probePressure;
@@ -108,8 +120,8 @@ class RigidBodies {
   // are, at rest. `x0`/`v0` are r^n, u^n of the step; predict writes the bodies' particles into
   // ps.x/ps.v and v0 (their rigid u^n at the predicted positions, as the viscous term reads it).
   void predict(ParticleSet<Dim>& ps, VectorView<Dim> v0, double dt, bool held);
-  void accelerate(ParticleSet<Dim>& ps, const VectorView<Dim>& solidForce, const Vec<Dim>& bodyAcceleration,
-                  double dt, bool held);
+  // Passive Fluid coupling: the body particles' u* = u^n + dt f_B, as the fluid's (after the predictor).
+  void predictVelocity(ParticleSet<Dim>& ps, const Vec<Dim>& bodyAcceleration, double dt, bool held) const;
   void correct(ParticleSet<Dim>& ps, const Neighbourhood<Dim>& nb, const VectorView<Dim>& solidForce,
                const Vec<Dim>& bodyAcceleration, double dt, bool held);
   // Puts every body's particles at its pose with its rigid velocity.
@@ -136,6 +148,11 @@ class RigidBodies {
     contactDistance_ = distance;
     restitution_ = restitution;
   }
+  // Rigid Bodies/Added Mass Stabilisation c and the fluid's density (see correct()).
+  void setAddedMassStabilisation(double c, double fluidDensity) {
+    addedMassFactor_ = c;
+    fluidDensity_ = fluidDensity;
+  }
 
  private:
   void place(ParticleSet<Dim>& ps, const RigidBody<Dim>& b, const VectorView<Dim>* v0) const;
@@ -145,7 +162,7 @@ class RigidBodies {
 
   std::vector<RigidBody<Dim>> bodies_;
   std::vector<RigidBody<Dim>> saved_;  // the state at the start of the step
-  double contactDistance_ = 0.0, restitution_ = 0.0;
+  double contactDistance_ = 0.0, restitution_ = 0.0, addedMassFactor_ = 0.0, fluidDensity_ = 1000.0;
   Vec<Dim> gravity_{};
 };
 

@@ -112,8 +112,10 @@ ParticleSet<Dim> buildSceneParticles(const ParameterList& scene, const Lattice& 
       throw std::invalid_argument("Geometry/Blocks/" + name + ": " + e.what());
     }
   }
-  // Body particles carry the fluid's density (they are solid particles of the PPE, like walls);
-  // the body's own density enters through its mass (physics/RigidBodies.hpp).
+  // Body particles carry the fluid's density when they are solid particles of the PPE, like walls,
+  // and the body's own with the Passive Fluid coupling (physics/RigidBodies.hpp); the body's mass
+  // is its density times the particles' volume either way.
+  const bool passive = passiveBodyCoupling(scene);
   const auto& k = scene.sublist("Kernel");
   const double dx = scene.sublist("Geometry").get<double>("Particle Spacing");
   const double support =
@@ -133,7 +135,7 @@ ParticleSet<Dim> buildSceneParticles(const ParameterList& scene, const Lattice& 
       const Vec3 r = R * to3<Dim>(p.x);
       Vec<Dim> x;
       for (int d = 0; d < Dim; ++d) x[d] = b.centre[d] + r[d];
-      builder.addWithVolume({x}, ParticleKind::Body, rho, p.volume, static_cast<int>(i));
+      builder.addWithVolume({x}, ParticleKind::Body, passive ? b.density : rho, p.volume, static_cast<int>(i));
     }
   }
   ParticleSet<Dim> ps = builder.build();
@@ -186,6 +188,8 @@ Simulation<Dim>::Simulation(const ParameterList& scene) : scene_(scene) {
   bodies_ = RigidBodies<Dim>(bodySpecs<Dim>(scene), ps_, dx_, gravity_);
   const auto& rb = scene.sublist("Rigid Bodies");
   bodies_.setContact(rb.get<double>("Contact Distance") * dx_, rb.get<double>("Contact Restitution"));
+  passiveBodies_ = passiveBodyCoupling(scene);
+  bodies_.setAddedMassStabilisation(rb.get<double>("Added Mass Stabilisation"), rho0_);
   checkBodies();
   bodies_.place(ps_);
   try {
@@ -355,8 +359,7 @@ void Simulation<Dim>::step() {
 
     for (auto& m : modules_)
       if (m->stage() == Stage::Predictor) m->apply(ctx);
-    // V* = V^n + dt (g + F_visc / M): the bodies' predictor, which the projection's divergence sees.
-    bodies_.accelerate(ps_, solidForce_, ctx.bodyAcceleration, dt, held);
+    if (passiveBodies_) bodies_.predictVelocity(ps_, ctx.bodyAcceleration, dt, held);
     for (auto& m : modules_)
       if (m->stage() == Stage::Projection) m->apply(ctx);
     // V^{n+1}, R^{n+1}: the bodies' corrector with the whole fluid force (and contacts).

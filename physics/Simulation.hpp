@@ -84,6 +84,7 @@ class Simulation {
   long long step_ = 0, maxSteps_;
   RigidBodies<Dim> bodies_;
   VectorView<Dim> solidForce_;  // the fluid's force on each body particle this step
+  bool passiveBodies_ = false;  // Rigid Bodies/Pressure Coupling = Passive Fluid
   std::vector<std::unique_ptr<Module<Dim>>> modules_;  // in step order
   StepTimings lastTimings_;
   int lastIterations_ = 0;

@@ -72,7 +72,9 @@ def read_csv(path):
     with open(path) as f:
         lines = [l.strip() for l in f if l.strip() and not l.lstrip().startswith("#")]
     names = [s.strip() for s in lines[0].split(",")]
-    data = np.array([[float(v) for v in l.split(",")] for l in lines[1:]], ndmin=2)
+    # Rows of the header's width only: the last line of a run still writing may be cut off.
+    rows = [l.split(",") for l in lines[1:]]
+    data = np.array([[float(v) for v in r] for r in rows if len(r) == len(names)], ndmin=2)
     return {n: data[:, i] for i, n in enumerate(names)}
 
 

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 #include <iostream>
 #include <string>
 
@@ -129,8 +130,14 @@ TEST(RigidBody, FreeFlightIsExact) {
 // opposite of each pressure and viscous pair term the fluid gets from it, and the symmetric
 // gradient and the Morris viscosity are antisymmetric between fluid pairs, so the total is
 // constant to round-off whatever the solver's tolerance.
-TEST(RigidBody, MomentumIsConserved) {
-  const auto scene = loadScene(data("body_periodic_box.xml"));
+// With the Added Mass Stabilisation c > 0 the body's momentum lags the exchanged impulse by
+// m~ dt (A^N - A^0), m~ = c max(0, rho_w / rho_b - 1) M (physics/RigidBodies.cpp): bounded by that.
+class Coupling : public ::testing::TestWithParam<std::tuple<std::string, double>> {};
+
+TEST_P(Coupling, MomentumIsConserved) {
+  const auto [coupling, c] = GetParam();
+  const auto scene = loadScene(data("body_periodic_box.xml"), {"Rigid Bodies/Pressure Coupling=" + coupling,
+                                                               "Rigid Bodies/Added Mass Stabilisation=" + std::to_string(c)});
   Simulation<2> sim(*scene.params);
   auto momentum = [&] {
     const auto& ps = sim.particles();
@@ -148,10 +155,18 @@ TEST(RigidBody, MomentumIsConserved) {
   std::cout << "body + fluid momentum after " << sim.stepCount() << " steps: (" << P[0] << ", " << P[1]
             << ") from (" << P0[0] << ", " << P0[1] << "); body velocity (" << V[0] << ", " << V[1] << ") from ("
             << V0[0] << ", " << V0[1] << ")\n";
-  EXPECT_LT(std::hypot(P[0] - P0[0], P[1] - P0[1]), 1e-11 * scale);
+  const auto& b = sim.bodies()[0];
+  const double lag = c * std::max(0.0, 1000.0 / b.spec.density - 1.0) * b.mass * 1e-3 * std::hypot(b.A[0], b.A[1]);
+  EXPECT_LE(std::hypot(P[0] - P0[0], P[1] - P0[1]), lag * (1 + 1e-9) + 1e-11 * scale);
   // The exchange is real: the body has given a good part of its momentum to the water.
   EXPECT_LT(V[0], 0.9 * V0[0]);
 }
+INSTANTIATE_TEST_SUITE_P(RigidBody, Coupling,
+                         ::testing::Combine(::testing::Values("Solid", "Passive Fluid"), ::testing::Values(0.0, 1.0)),
+                         [](const auto& info) {
+                           return std::string(std::get<0>(info.param) == "Solid" ? "Solid" : "PassiveFluid") +
+                                  (std::get<1>(info.param) > 0 ? "Stabilised" : "Explicit");
+                         });
 
 TEST(RigidBody, SetUpRefusesBodiesThatDoNotFit) {
   auto expectRefused = [](const std::vector<std::string>& overrides, const std::string& part) {

@@ -17,6 +17,9 @@
   <ParameterList name="Geometry">
     <!-- D / dx = 20 -->
     <Parameter name="Particle Spacing" type="double" value="0.005"/>
+    <!-- The quiet-pool recipe of examples/hydrostatic_tank: hexagonal lattice, Wendland C4 at
+         h = 2 dx (4 wall layers), extrapolated walls, density relaxation. -->
+    <Parameter name="Lattice" type="string" value="Hexagonal"/>
     <ParameterList name="Blocks">
       <ParameterList name="Water">
         <Parameter name="Kind" type="string" value="Fluid"/>
@@ -27,7 +30,7 @@
         <Parameter name="Kind" type="string" value="Wall"/>
         <Parameter name="Lower Corner" type="Array(double)" value="{0.0, 0.0}"/>
         <Parameter name="Upper Corner" type="Array(double)" value="{0.6, 0.3}"/>
-        <Parameter name="Layers" type="int" value="3"/>
+        <Parameter name="Layers" type="int" value="4"/>
         <Parameter name="Walled Faces" type="string" value="left right bottom"/>
       </ParameterList>
       <ParameterList name="Cylinder">
@@ -39,6 +42,15 @@
         <Parameter name="Layout" type="string" value="Conforming"/>
       </ParameterList>
     </ParameterList>
+  </ParameterList>
+  <ParameterList name="Kernel">
+    <Parameter name="Type" type="string" value="Wendland C4"/>
+    <Parameter name="Smoothing Length Factor" type="double" value="2.0"/>
+  </ParameterList>
+  <ParameterList name="Pressure">
+    <Parameter name="Wall Pressure" type="string" value="Extrapolated"/>
+    <Parameter name="Surface Gradient Form" type="string" value="Symmetric"/>
+    <Parameter name="Density Relaxation" type="double" value="0.01"/>
   </ParameterList>
   <ParameterList name="Physics">
     <Parameter name="Modules" type="string" value="Body Force, Viscosity, Free Surface, Pressure Projection, Walls"/>
@@ -54,7 +66,8 @@
     <Parameter name="Settling Damping Time" type="double" value="0.1"/>
   </ParameterList>
   <ParameterList name="Linear Solver">
-    <Parameter name="Include" type="string" value="cg-muelu.xml"/>
+    <Parameter name="Include" type="string" value="bicgstab-ilut.xml"/>
+    <Parameter name="Preconditioner Reuse" type="int" value="10"/>
   </ParameterList>
   <ParameterList name="Output">
     <Parameter name="Directory" type="string" value="output/floating_cylinder"/>

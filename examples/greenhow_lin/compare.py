@@ -26,13 +26,9 @@ G = 9.81
 
 def penetration(run_dir, body_name):
     """(T, pen, D) of the run's body 0 (the block BODY_NAME gives y0 and D)."""
-    centre = vc.read_param(run_dir, "Centre", within=body_name)
-    semi = vc.read_param(run_dir, "Semi-Axes", within=body_name)
-    D = 2.0 * semi[0]
-    b = vc.read_bodies(run_dir)[0]
-    t = np.concatenate([[0.0], b["time"]])
-    y = np.concatenate([[centre[1]], b["y"]])
-    return t * np.sqrt(G / D), (centre[1] - y) / D, D
+    D = 2.0 * vc.read_param(run_dir, "Semi-Axes", within=body_name)[0]
+    b = vc.read_bodies(run_dir)[0]  # row 0: the start (t = 0, first contact)
+    return b["time"] * np.sqrt(G / D), (b["y"][0] - b["y"]) / D, D
 
 
 def main():

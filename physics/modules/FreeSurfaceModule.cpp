@@ -27,7 +27,8 @@ FreeSurfaceModule<Dim>::FreeSurfaceModule(const ModuleSetup& s)
       walls_(wallBoxes<Dim>(s.scene)),
       lattice_(s.lattice),
       wallCorrection_(s.scene.sublist("Free Surface").get<bool>("Wall Correction")),
-      etaOverH_(s.scene.sublist("Pressure").get<double>("Laplacian Eta")) {}
+      etaOverH_(s.scene.sublist("Pressure").get<double>("Laplacian Eta")),
+      passiveBodies_(passiveBodyCoupling(s.scene)) {}
 
 template <int Dim>
 void FreeSurfaceModule<Dim>::computeWallFluidSide(const StepContext<Dim>& ctx) {
@@ -42,7 +43,7 @@ void FreeSurfaceModule<Dim>::computeWallFluidSide(const StepContext<Dim>& ctx) {
   wallSideF_.assign(ps.nOwned, 0.0);
   for (std::size_t a = 0; a < ps.nOwned; ++a) {
     const ParticleKind kind = ps.kindOf(a);
-    if (!isSolid(kind)) continue;
+    if (!isSolid(kind) || (passiveBodies_ && kind == ParticleKind::Body)) continue;
     const bool body = kind == ParticleKind::Body;
     const Shape<Dim>* shape = body ? &(*ctx.bodies)[ps.body(a)].spec.shape : nullptr;
     Vec<Dim> centre;
@@ -71,7 +72,7 @@ void FreeSurfaceModule<Dim>::computeWallFluidSide(const StepContext<Dim>& ctx) {
 template <int Dim>
 void FreeSurfaceModule<Dim>::classifyRows(const StepContext<Dim>& ctx, std::vector<SurfaceRow>& rows,
                                           std::vector<double>& missing) {
-  condition_.classify(ctx.nb(), ctx.rho0, rows, &missing);
+  condition_.classify(ctx.nb(), ctx.rho0, rows, &missing, passiveBodies_);
   const bool solids = !walls_.empty() || (ctx.bodies && !ctx.bodies->empty());
   if (!wallCorrection_ || !solids || condition_.settings().method != FreeSurfaceMethod::NairTomar) return;
   // Solids above the water (walls, bodies leaving it): the fluid side of their support is air. The
@@ -84,7 +85,7 @@ void FreeSurfaceModule<Dim>::classifyRows(const StepContext<Dim>& ctx, std::vect
   const double threshold = condition_.settings().supportThreshold;
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < ps.nOwned; ++a) {
-    if (!ps.solid(a) || wallSideW_[a] <= 0.0) continue;
+    if (!ps.solid(a) || wallSideW_[a] <= 0.0 || (passiveBodies_ && ps.kindOf(a) == ParticleKind::Body)) continue;
     double w = 0.0, f = 0.0;
     nb.forEachNeighbour(a, [&](int b, const Vec<Dim>& rab, double r, const Vec<Dim>& g) {
       if (ps.kind(b) != static_cast<int>(ParticleKind::Fluid)) return;

@@ -79,6 +79,7 @@ class FreeSurfaceModule : public Module<Dim> {
   bool wallCorrection_;
   double etaOverH_;
   std::vector<double> wallSideW_, wallSideF_;
+  bool passiveBodies_;  // body particles are classified like fluid (Rigid Bodies/Pressure Coupling)
 };
 
 // "Pressure Projection": PPE + velocity correction. Reads "Pressure" and "Linear Solver".
@@ -108,6 +109,8 @@ class PressureProjection : public Module<Dim> {
   bool extrapolateWalls_ = false;
   bool dryWallsAreAir_ = true;  // "Dry Wall Gradient = Air"
   bool freeSurface_ = false;    // a pressure condition fixes p = 0 at a free surface
+  bool passiveBodies_ = false;  // Rigid Bodies/Pressure Coupling = Passive Fluid
+  bool solidInPpe(const ParticleSet<Dim>& ps, std::size_t a) const;
   double densityRelaxation_ = 0.0, shepard0_ = 1.0;
   ScalarView shepard_;
   std::vector<double> wallRhs_;

@@ -35,10 +35,18 @@ PressureProjection<Dim>::PressureProjection(const ModuleSetup& s,
   clampFluidSuction_ = p.get<bool>("Clamp Fluid Suction");
   extrapolateWalls_ = p.get<std::string>("Wall Pressure") == "Extrapolated";
   dryWallsAreAir_ = p.get<std::string>("Dry Wall Gradient") == "Air";
+  passiveBodies_ = passiveBodyCoupling(s.scene);
   densityRelaxation_ = p.get<double>("Density Relaxation");
   if (densityRelaxation_ > 0.0) shepard0_ = latticeShepardSum<Dim>(s.kernel<Dim>(), s.lattice);
   needsL_ = divergence_ == DivergenceForm::Corrected || bulkGradient_ == GradientForm::Corrected ||
             surfaceGradient_ == GradientForm::Corrected;
+}
+
+// A solid row of the PPE: walls, and bodies unless they are passive fluid (their rows are then
+// the fluid's, with their own density and u* = u^n + dt g).
+template <int Dim>
+bool PressureProjection<Dim>::solidInPpe(const ParticleSet<Dim>& ps, std::size_t a) const {
+  return ps.kindOf(a) == ParticleKind::Wall || (ps.kindOf(a) == ParticleKind::Body && !passiveBodies_);
 }
 
 template <int Dim>
@@ -129,7 +137,7 @@ void PressureProjection<Dim>::rightHandSide(StepContext<Dim>& ctx) {
     if (wallDivergence_ == WallDivergence::NonConservative)
       divergence<Dim>(nb, ps.v, DivergenceForm::NonConservative, L_, wallDiv_);
     for (std::size_t a = 0; a < n; ++a)
-      if (ps.solid(a) && !(extrapolateWalls_ && ps.kindOf(a) == ParticleKind::Wall))
+      if (solidInPpe(ps, a) && !(extrapolateWalls_ && ps.kindOf(a) == ParticleKind::Wall))
         div_(a) = wallDivergence_ == WallDivergence::Zero ? 0.0 : wallDiv_(a);
   }
 }
@@ -197,12 +205,13 @@ void PressureProjection<Dim>::correctVelocity(StepContext<Dim>& ctx) {
   // A solid cannot pull the fluid: negative wall and body pressure (the fluid leaving the solid) is
   // clipped; with Clamp Fluid Suction the fluid's own tension is clipped too (tensile instability).
   for (std::size_t a = 0; a < n; ++a)
-    if ((clampWallSuction_ && ps.solid(a)) || (clampFluidSuction_ && !ps.solid(a))) ps.p(a) = std::max(0.0, ps.p(a));
+    if ((clampWallSuction_ && solidInPpe(ps, a)) || (clampFluidSuction_ && !ps.solid(a))) ps.p(a) = std::max(0.0, ps.p(a));
   const bool dryAir = dryWallsAreAir_ && freeSurface_;
-  gradient<Dim>(ctx.nb(), ps.p, bulkGradient_, surfaceGradient_, mask_, L_, gradP_, dryAir);
+  gradient<Dim>(ctx.nb(), ps.p, bulkGradient_, surfaceGradient_, mask_, L_, gradP_, dryAir, passiveBodies_);
   // What the fluid receives from a body, the body receives back (Eq. 16 from the fluid side).
   if (ctx.bodies && !ctx.bodies->empty() && ctx.solidForce.extent(0) >= n)
-    pressureForceOnBodies<Dim>(ctx.nb(), ps.p, bulkGradient_, surfaceGradient_, mask_, L_, ctx.solidForce, dryAir);
+    pressureForceOnBodies<Dim>(ctx.nb(), ps.p, bulkGradient_, surfaceGradient_, mask_, L_, ctx.solidForce, dryAir,
+                               passiveBodies_);
   const double dt = ctx.dt;
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a)

@@ -25,7 +25,7 @@
         <Parameter name="Centre" type="Array(double)" value="{0.5, 0.5}"/>
         <Parameter name="Semi-Axes" type="Array(double)" value="{0.2, 0.13}"/>
         <Parameter name="Orientation" type="Array(double)" value="{20.0}"/>
-        <Parameter name="Density" type="double" value="1500.0"/>
+        <Parameter name="Density" type="double" value="600.0"/>
         <Parameter name="Initial Velocity" type="Array(double)" value="{0.5, 0.2}"/>
         <Parameter name="Initial Angular Velocity" type="Array(double)" value="{3.0}"/>
         <Parameter name="Layout" type="string" value="Conforming"/>
