@@ -203,8 +203,9 @@ RCP<const ParameterList> sceneValidParameters() {
     pr.set("Surface Gradient Form", "Zero Ambient",
            "Pressure gradient at particles the free-surface condition corrects", oneOf(gradientFormNames()));
     pr.set("Wall Pressure", "Laplacian",
-           "Wall rows of the PPE: Laplacian (Koshizuka: walls solve the same equation, symmetric matrix) or "
-           "Extrapolated (Adami et al. 2012: p_w = Shepard average of the fluid's p + rho g.(x_w - x_f), "
+           "Solid rows of the PPE (walls, and bodies with the Solid coupling): Laplacian (Koshizuka: solids "
+           "solve the same equation, symmetric matrix) or Extrapolated (Adami et al. 2012: p_w = Shepard "
+           "average of the fluid's p + rho (g - a_w).(x_w - x_f), a_w the solid's acceleration, "
            "hydrostatically exact; the matrix is not symmetric: use BiCGStab or GMRES)",
            oneOf({"Laplacian", "Extrapolated"}));
     pr.set("Wall Divergence", "Non-Conservative",
@@ -290,6 +291,9 @@ RCP<const ParameterList> sceneValidParameters() {
            "u* = u^n + dt g (implicit added mass), but the PPE lets the body deform: the Greenhow & Lin "
            "cylinder went 11 % of D deeper than with Solid (examples/greenhow_lin/README.md)",
            oneOf({"Solid", "Passive Fluid"}));
+    rb.set("No Penetration", true,
+           "Fluid particles that move inside a body's surface are put back on it and lose their velocity into "
+           "the body (relative to its surface): the bodies' counterpart of Physics/Walls/No Penetration");
     rb.set("Contact Restitution", 0.0, "Fraction of the approach speed a contact returns (0: inelastic)",
            atLeast(0.0, 1.0));
 

@@ -291,7 +291,7 @@ void laplacian(const Neighbourhood<Dim>& nb, const ScalarView& p, ScalarView out
   for (std::size_t a = 0; a < nb.rows(); ++a) {
     double s = 0.0;
     nb.forEachNeighbour(a, [&](int b, const Vec<Dim>& rab, double r, const Vec<Dim>& g) {
-      s += ps.volume(b) * 4.0 / (ps.rho(a) + ps.rho(b)) * (p(a) - p(b)) *
+      s += 0.5 * (ps.volume(a) + ps.volume(b)) * 4.0 / (ps.rho(a) + ps.rho(b)) * (p(a) - p(b)) *
            laplacianWeight<Dim>(rab, r, g, eta2);
     });
     out(a) = s;

@@ -91,8 +91,9 @@ template <int Dim>
 void velocityGradient(const Neighbourhood<Dim>& nb, const VectorView<Dim>& u, const TensorView<Dim>& L,
                       TensorView<Dim> out);
 
-// Cummins-Rudman Laplacian div(grad p / rho)_a = sum_b m_b/rho_b 4/(rho_a + rho_b) (p_a - p_b) F_ab
-// (Eq. 9), the operator the pressure matrix assembles.
+// Cummins-Rudman Laplacian div(grad p / rho)_a = sum_b V_ab 4/(rho_a + rho_b) (p_a - p_b) F_ab
+// (Eq. 9 with V_ab = (V_a + V_b)/2, V_b where volumes are equal), the operator the pressure
+// matrix assembles.
 template <int Dim>
 void laplacian(const Neighbourhood<Dim>& nb, const ScalarView& p, ScalarView out,
                double etaOverH = kDefaultEtaOverH);

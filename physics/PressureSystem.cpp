@@ -56,7 +56,9 @@ void assemblePressureMatrix(const Neighbourhood<Dim>& nb, const std::vector<Surf
     // Row entries are a's sorted neighbours with a inserted: walk both in step.
     nb.forEachNeighbour(a, [&](int b, const Vec<Dim>& rab, double r, const Vec<Dim>& g) {
       if (cols[k] == static_cast<int>(a)) diag = k++;
-      const double c = ps.volume(b) * 4.0 / (ps.rho(a) + ps.rho(b)) * laplacianWeight<Dim>(rab, r, g, eta2);
+      // The pair's mean volume keeps A symmetric where volumes differ (a body's conforming layout).
+      const double c = 0.5 * (ps.volume(a) + ps.volume(b)) * 4.0 / (ps.rho(a) + ps.rho(b)) *
+                       laplacianWeight<Dim>(rab, r, g, eta2);
       // A Dirichlet neighbour has p_b = 0: its column entry is dropped (the term c_ab (p_a - 0)
       // stays on the diagonal), which keeps A symmetric for CG.
       const bool pinned = static_cast<std::size_t>(b) < n && surface[b] == SurfaceRow::Dirichlet;

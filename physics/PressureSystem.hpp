@@ -1,8 +1,8 @@
 // The pressure Poisson equation div(grad p / rho) = div u* / dt as a sparse system A p = b in
 // CSR form, assembled straight from the neighbour lists. plunge assembles the *negated*
-// Cummins-Rudman Laplacian (Eq. 9), which is symmetric positive (semi-)definite for equal
-// particle volumes, so CG applies:
-//   A_aa = -sum_b c_ab,  A_ab = c_ab,  c_ab = V_b 4/(rho_a + rho_b) F_ab  (< 0),
+// Cummins-Rudman Laplacian (Eq. 9) with the pair's mean volume in place of V_b (the same where
+// volumes are equal), which makes it symmetric positive (semi-)definite, so CG applies:
+//   A_aa = -sum_b c_ab,  A_ab = c_ab,  c_ab = (V_a + V_b)/2 4/(rho_a + rho_b) F_ab  (< 0),
 //   b_a  = -(div u*)_a / dt.
 // Rows: every owned particle (fluid, wall and body, Koshizuka-style walls). Columns: local
 // particle indices (owned then ghost), so a Tpetra column map is the particles' global ids.

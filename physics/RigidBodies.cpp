@@ -127,6 +127,13 @@ std::vector<BodySpec<Dim>> bodySpecs(const ParameterList& scene) {
 }
 
 template <int Dim>
+double BodySpec<Dim>::signedDistance(const Vec<Dim>& x) const {
+  Vec3 r{};
+  for (int d = 0; d < Dim; ++d) r[d] = x[d] - centre[d];
+  return shape.signedDistance(from3<Dim>(transpose(orientation.matrix()) * r));
+}
+
+template <int Dim>
 Mat3 RigidBody<Dim>::inertiaWorld() const {
   const Mat3 R = rotation();
   return R * inertia * transpose(R);
@@ -418,6 +425,34 @@ void RigidBodies<Dim>::restore(ParticleSet<Dim>& ps) {
 }
 
 template <int Dim>
+void RigidBodies<Dim>::keepFluidOutside(ParticleSet<Dim>& ps) const {
+  for (const auto& b : bodies_) {
+    const double reach = b.spec.shape.boundingRadius() + std::sqrt(dot3(b.shapeFromCom, b.shapeFromCom));
+    const Mat3 R = b.rotation(), Rt = transpose(R);
+#pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < ps.nOwned; ++a) {
+      if (ps.kindOf(a) != ParticleKind::Fluid) continue;
+      Vec3 r{};
+      for (int d = 0; d < Dim; ++d) r[d] = ps.x(a, d) - b.X[d];
+      if (dot3(r, r) > reach * reach) continue;
+      const Vec3 local = add(Rt * r, b.shapeFromCom);
+      const double sd = b.spec.shape.signedDistance(from3<Dim>(local));
+      if (sd >= 0.0) continue;
+      const Vec3 n = R * to3<Dim>(b.spec.shape.outwardNormal(from3<Dim>(local)));
+      Vec3 x{}, u{};
+      for (int d = 0; d < Dim; ++d) {
+        ps.x(a, d) -= sd * n[d];
+        x[d] = ps.x(a, d);
+        u[d] = ps.v(a, d);
+      }
+      const double un = dot3(sub(u, b.velocityAt(x)), n);
+      if (un < 0.0)
+        for (int d = 0; d < Dim; ++d) ps.v(a, d) -= un * n[d];
+    }
+  }
+}
+
+template <int Dim>
 void RigidBodies<Dim>::checkNoFluidInside(const ParticleSet<Dim>& ps) const {
   const double dx = contactDistance_;
   for (const auto& b : bodies_) {
@@ -473,6 +508,8 @@ double RigidBodies<Dim>::potentialEnergy() const {
   return e;
 }
 
+template struct BodySpec<2>;
+template struct BodySpec<3>;
 template std::vector<BodySpec<2>> bodySpecs<2>(const ParameterList&);
 template std::vector<BodySpec<3>> bodySpecs<3>(const ParameterList&);
 template std::string describe<2>(const RigidBody<2>&);

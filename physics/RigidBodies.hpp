@@ -49,6 +49,9 @@ struct BodySpec {
   std::array<bool, 6> fixed{};  // velocity components held: x y z, rotation about x y z
   Vec3 velocity{}, angularVelocity{};
   std::vector<Vec<Dim>> probes;  // body frame, about the shape's centre; the first is the lowest point
+
+  // Signed distance of a world point to the body's surface where the scene places it (< 0 inside).
+  double signedDistance(const Vec<Dim>& x) const;
 };
 
 // Rigid Bodies/Pressure Coupling: how body particles take part in the PPE.
@@ -130,6 +133,10 @@ class RigidBodies {
   }
   // Back to the state at the start of the step (a failed step), particles included.
   void restore(ParticleSet<Dim>& ps);
+  // Kinematic no-penetration (Rigid Bodies/No Penetration): a fluid particle that moved inside a
+  // body's surface is put back on it and loses its velocity into the body (relative to the body's
+  // surface velocity there), as Physics/Walls/No Penetration does at the walls.
+  void keepFluidOutside(ParticleSet<Dim>& ps) const;
   // Throws naming the particle and the body when a fluid particle is inside a body by more than
   // half a spacing (it crossed the first body layer).
   void checkNoFluidInside(const ParticleSet<Dim>& ps) const;

@@ -54,22 +54,23 @@ Lattice sceneLattice(const ParameterList& scene) {
 
 template <int Dim>
 ParticleSet<Dim> buildSceneParticles(const ParameterList& scene, const Lattice& lattice) {
+  return buildSceneParticles<Dim>(scene, lattice, bodySpecs<Dim>(scene));
+}
+
+template <int Dim>
+ParticleSet<Dim> buildSceneParticles(const ParameterList& scene, const Lattice& lattice,
+                                     const std::vector<BodySpec<Dim>>& bodies) {
   const double volume = lattice.cellVolume<Dim>();
   const double rho = scene.sublist("Fluid").get<double>("Density");
   const auto& blocks = scene.sublist("Geometry").sublist("Blocks");
   ParticleBuilder<Dim> builder;
   // Bodies displace the fluid: fluid points inside a body's shape are not made.
-  const std::vector<BodySpec<Dim>> bodies = bodySpecs<Dim>(scene);
-  auto inBody = [&](const Vec<Dim>& x, const BodySpec<Dim>& b) {
-    Vec3 r{};
-    for (int d = 0; d < Dim; ++d) r[d] = x[d] - b.centre[d];
-    return b.shape.signedDistance(from3<Dim>(transpose(b.orientation.matrix()) * r)) < 0.0;
-  };
   auto outsideBodies = [&](std::vector<Vec<Dim>> pts) {
     if (bodies.empty()) return pts;
     std::vector<Vec<Dim>> kept;
     for (const auto& x : pts)
-      if (std::none_of(bodies.begin(), bodies.end(), [&](const auto& b) { return inBody(x, b); })) kept.push_back(x);
+      if (std::none_of(bodies.begin(), bodies.end(), [&](const auto& b) { return b.signedDistance(x) < 0.0; }))
+        kept.push_back(x);
     return kept;
   };
   // Initial velocity per block: u = U + rate * (x - centre), applied after building.
@@ -183,12 +184,14 @@ Simulation<Dim>::Simulation(const ParameterList& scene) : scene_(scene) {
   kernel_ = std::make_unique<Kernel<Dim>>(kernelTypeFromName(k.get<std::string>("Type")), h);
   search_ = std::make_unique<NeighbourSearch<Dim>>(domain_, kernel_->supportRadius());
   const Lattice lattice = sceneLattice(scene);
-  ps_ = buildSceneParticles<Dim>(scene, lattice);
+  std::vector<BodySpec<Dim>> specs = bodySpecs<Dim>(scene);
+  ps_ = buildSceneParticles<Dim>(scene, lattice, specs);
   if (ps_.count(ParticleKind::Fluid) == 0) throw std::invalid_argument("the scene has no fluid particles");
-  bodies_ = RigidBodies<Dim>(bodySpecs<Dim>(scene), ps_, dx_, gravity_);
+  bodies_ = RigidBodies<Dim>(std::move(specs), ps_, dx_, gravity_);
   const auto& rb = scene.sublist("Rigid Bodies");
   bodies_.setContact(rb.get<double>("Contact Distance") * dx_, rb.get<double>("Contact Restitution"));
   passiveBodies_ = passiveBodyCoupling(scene);
+  bodyNoPenetration_ = rb.get<bool>("No Penetration");
   bodies_.setAddedMassStabilisation(rb.get<double>("Added Mass Stabilisation"), rho0_);
   checkBodies();
   bodies_.place(ps_);
@@ -377,6 +380,7 @@ void Simulation<Dim>::step() {
     checkFinite();
     for (std::size_t a = 0; a < n; ++a)
       if (!domain_.contains(&ps_.x(a, 0))) search_->build(ps_, list_);  // throws, naming it
+    if (bodyNoPenetration_) bodies_.keepFluidOutside(ps_);
     bodies_.checkNoFluidInside(ps_);
     bodies_.measureProbes(ps_, *kernel_);
     if (settling()) settle(dt, time_ + dt >= 0.0);
@@ -427,5 +431,7 @@ template class Simulation<2>;
 template class Simulation<3>;
 template ParticleSet<2> buildSceneParticles<2>(const ParameterList&, const Lattice&);
 template ParticleSet<3> buildSceneParticles<3>(const ParameterList&, const Lattice&);
+template ParticleSet<2> buildSceneParticles<2>(const ParameterList&, const Lattice&, const std::vector<BodySpec<2>>&);
+template ParticleSet<3> buildSceneParticles<3>(const ParameterList&, const Lattice&, const std::vector<BodySpec<3>>&);
 
 }  // namespace plunge

@@ -85,6 +85,7 @@ class Simulation {
   RigidBodies<Dim> bodies_;
   VectorView<Dim> solidForce_;  // the fluid's force on each body particle this step
   bool passiveBodies_ = false;  // Rigid Bodies/Pressure Coupling = Passive Fluid
+  bool bodyNoPenetration_ = true;  // Rigid Bodies/No Penetration
   std::vector<std::unique_ptr<Module<Dim>>> modules_;  // in step order
   StepTimings lastTimings_;
   int lastIterations_ = 0;
@@ -97,5 +98,10 @@ Lattice sceneLattice(const Teuchos::ParameterList& scene);
 // Builds the particles of the scene's Geometry/Blocks on its lattice (exposed for tests and tools).
 template <int Dim>
 ParticleSet<Dim> buildSceneParticles(const Teuchos::ParameterList& scene, const Lattice& lattice);
+// The same with the scene's bodies already read (bodySpecs): fluid inside them is left out and their
+// particles follow the fluid and walls, body index = position in `bodies`.
+template <int Dim>
+ParticleSet<Dim> buildSceneParticles(const Teuchos::ParameterList& scene, const Lattice& lattice,
+                                     const std::vector<BodySpec<Dim>>& bodies);
 
 }  // namespace plunge

@@ -184,3 +184,31 @@ TEST(RigidBody, SetUpRefusesBodiesThatDoNotFit) {
   expectRefused({"Geometry/Blocks/Cylinder/Centre={0.5, 0.87}"}, "outside the Domain");
   expectRefused({"Geometry/Blocks/Cylinder/Semi-Axes={0.055, 0.006}"}, "thinner than the kernel support");
 }
+
+// A body lighter than the water (density 200) under water: its added mass exceeds its mass, so
+// the explicit coupling's force alternates from step to step and grows (the fluid reacts a step
+// late to the body's acceleration); the added-mass stabilisation keeps it smooth. Measured over
+// steps 20-80 as the largest step-to-step change of the fluid's vertical force, against the
+// buoyancy rho g V.
+TEST(RigidBody, LightBodyUnderWaterIsStableWithTheAddedMassStabilisation) {
+  auto jitter = [](double c) {
+    const auto scene = loadScene(std::string(PLUNGE_SOURCE_DIR) + "/examples/body_stress/light_box.xml",
+                                 {"Geometry/Particle Spacing=0.01", "Time Stepping/Maximum Steps=80",
+                                  "Rigid Bodies/Added Mass Stabilisation=" + std::to_string(c)});
+    Simulation<2> sim(*scene.params);
+    double previous = 0.0, worst = 0.0;
+    while (!sim.finished()) {
+      sim.step();
+      const double fy = sim.bodies()[0].force[1];
+      if (sim.stepCount() > 20) worst = std::max(worst, std::abs(fy - previous));
+      previous = fy;
+    }
+    const double buoyancy = 1000.0 * 9.81 * sim.bodies()[0].mass / 200.0;
+    return worst / buoyancy;
+  };
+  const double stabilised = jitter(1.0), explicitCoupling = jitter(0.0);
+  std::cout << "largest step-to-step change of the force / buoyancy: " << stabilised << " stabilised, "
+            << explicitCoupling << " explicit\n";
+  EXPECT_LT(stabilised, 0.1);
+  EXPECT_GT(explicitCoupling, 0.5);  // the instability the stabilisation removes
+}

@@ -68,7 +68,7 @@ set_tests_properties(check:include-override PROPERTIES LABELS params
   PASS_REGULAR_EXPRESSION "Preconditioner Package = MueLu")
 
 # Verification cases run in full with their comparison script (targets in each compare.py).
-foreach(case elliptical_drop taylor_green poiseuille)
+foreach(case elliptical_drop taylor_green poiseuille greenhow_lin)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/verify-${case})
   add_test(NAME verify:${case}
     COMMAND sh -c "$<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/${case}/scene.xml --output ${dir} > ${dir}.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/${case}/compare.py ${dir} --plot ${dir}.png")
@@ -193,3 +193,22 @@ set_tests_properties(run:tank3d PROPERTIES LABELS regression PASS_REGULAR_EXPRES
 # Rigid bodies: shapes and layouts, free flight, momentum exchange, set-up checks (GoogleTest).
 plunge_unit_test(test_bodies unit SOURCES BodyTest.cpp LIBS plunge_scene)
 target_compile_definitions(test_bodies PRIVATE PLUNGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Rigid bodies end to end: Greenhow & Lin is in the verification loop above (D/dx = 22, ~35 s,
+# every point within 5 % of D). The slamming of a cylinder at constant speed at D/dx = 20 (~15 s):
+# Cs at h/D = 0.1 within the sanity bound of examples/slamming/compare.py; and the plot script
+# reads a body run's bodies.csv and diagnostics.csv.
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/verify-slamming-coarse)
+add_test(NAME verify:slamming-coarse
+  COMMAND sh -c "$<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/slamming/scene.xml --output ${dir} --set 'Geometry/Particle Spacing=0.005' > ${dir}.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/slamming/compare.py ${dir} --plot ${dir}.png")
+set_tests_properties(verify:slamming-coarse PROPERTIES LABELS verification TIMEOUT 600)
+add_test(NAME plot:bodies
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/plot_bodies.py ${CMAKE_CURRENT_BINARY_DIR}/verify-greenhow_lin
+          --output ${CMAKE_CURRENT_BINARY_DIR}/plot-bodies.png)
+set_tests_properties(plot:bodies PROPERTIES LABELS regression DEPENDS verify:greenhow_lin)
+# The floating cylinder at D/dx = 10 (1 s settling + 1 s free, ~40 s): draft within 2 % of D of
+# Archimedes' and the body slower than 1e-3 sqrt(g D) after its release.
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/verify-floating-coarse)
+add_test(NAME verify:floating_cylinder-coarse
+  COMMAND sh -c "$<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/floating_cylinder/scene.xml --output ${dir} --set 'Geometry/Particle Spacing=0.01' --set 'Time Stepping/Settling Time=1' --set 'Time Stepping/End Time=1' > ${dir}.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/floating_cylinder/compare.py ${dir} --plot ${dir}.png")
+set_tests_properties(verify:floating_cylinder-coarse PROPERTIES LABELS verification TIMEOUT 600)

@@ -1,5 +1,5 @@
 <!-- A floating cylinder: D = 0.1 m, density 500 kg/m^3, in water 0.2 m deep in a tank 0.6 m wide.
-     Archimedes puts its centre on the water level (half of it submerged). The pool settles for 1 s
+     Archimedes puts its centre on the water level (half of it submerged). The pool settles for 3 s
      around the body held at that draft, then the body is released at t = 0 and must stay there
      for 5 s: draft within 2 % of D, speed below 1e-3 sqrt(g D) = 0.99 mm/s (compare.py). -->
 <ParameterList name="Scene">
@@ -62,7 +62,7 @@
     <Parameter name="End Time" type="double" value="5.0"/>
     <Parameter name="Mode" type="string" value="Adaptive"/>
     <Parameter name="Maximum Time Step" type="double" value="1.0e-3"/>
-    <Parameter name="Settling Time" type="double" value="1.0"/>
+    <Parameter name="Settling Time" type="double" value="3.0"/>
     <Parameter name="Settling Damping Time" type="double" value="0.1"/>
   </ParameterList>
   <ParameterList name="Linear Solver">

@@ -114,6 +114,7 @@ class PressureProjection : public Module<Dim> {
   double densityRelaxation_ = 0.0, shepard0_ = 1.0;
   ScalarView shepard_;
   std::vector<double> wallRhs_;
+  VectorView<Dim> solidV_;  // the solids' own velocity while the extrapolated divergence moves them
   std::vector<unsigned char> wallWet_;
   bool needsL_ = false;
   TensorView<Dim> L_;

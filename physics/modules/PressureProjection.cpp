@@ -80,18 +80,30 @@ void PressureProjection<Dim>::apply(StepContext<Dim>& ctx) {
 
 template <int Dim>
 void PressureProjection<Dim>::extrapolatedWalls(StepContext<Dim>& ctx) {
-  // Adami et al. (2012): a wall particle takes the Shepard average over its fluid neighbours f of
-  // p_f + rho_f a_f.(x_w - x_f), a_f = (u*_f - u^n_f)/dt the fluid's predictor acceleration
-  // (gravity, viscosity). In the divergence it moves with the average predictor increment, so the
-  // body force is not counted twice (once in the wall pressure, once as a velocity jump).
+  // Adami et al. (2012): a solid particle s (wall, or body with the Solid coupling) takes the
+  // Shepard average over its fluid neighbours f of p_f + rho_f (a_f - a_s).(x_s - x_f), a_f =
+  // (u*_f - u^n_f)/dt the fluid's predictor acceleration (gravity, viscosity) and a_s the solid's
+  // own (0 for a wall; for a body its last acceleration at x_s, with the centripetal and angular
+  // parts: the effective gravity of its frame). In the divergence it moves with its own velocity
+  // plus the fluid's average predictor increment, so the body force is not counted twice (once in
+  // the solid's pressure, once as a velocity jump).
   auto& ps = ctx.ps;
   const auto nb = ctx.nb();
   const std::size_t n = ps.nOwned;
   wallRhs_.assign(n, 0.0);
   wallWet_.assign(n, 0);
+  if (solidV_.extent(0) != n) solidV_ = VectorView<Dim>("solid velocity", n);
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
-    if (ps.kind(a) != static_cast<int>(ParticleKind::Wall)) continue;
+    if (!solidInPpe(ps, a)) continue;
+    Vec3 as{};
+    if (ps.kindOf(a) == ParticleKind::Body) {
+      const auto& body = (*ctx.bodies)[ps.body(a)];
+      Vec3 r{};
+      for (int d = 0; d < Dim; ++d) r[d] = ps.x(a, d) - body.X[d];
+      const Vec3 spin = cross(body.Alpha, r), centripetal = cross(body.Omega, cross(body.Omega, r));
+      for (int d = 0; d < Dim; ++d) as[d] = ctx.bodyAcceleration[d] + body.A[d] + spin[d] + centripetal[d];
+    }
     double w = 0.0, s = 0.0;
     Vec<Dim> du{};
     nb.forEachNeighbour(a, [&](int b, const Vec<Dim>& rab, double r, const Vec<Dim>&) {
@@ -101,14 +113,17 @@ void PressureProjection<Dim>::extrapolatedWalls(StepContext<Dim>& ctx) {
       for (int d = 0; d < Dim; ++d) {
         const double inc = ps.v(b, d) - ctx.v0(b, d);
         du[d] += wab * inc;
-        acc += inc / ctx.dt * rab[d];
+        acc += (inc / ctx.dt - as[d]) * rab[d];
       }
       w += wab;
       s += wab * ps.rho(b) * acc;
     });
     wallWet_[a] = w > 0.0;
     wallRhs_[a] = w > 0.0 ? s / w : 0.0;
-    for (int d = 0; d < Dim; ++d) ps.v(a, d) = w > 0.0 ? du[d] / w : 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      solidV_(a, d) = ps.v(a, d);
+      ps.v(a, d) += w > 0.0 ? du[d] / w : 0.0;
+    }
   }
 }
 
@@ -124,21 +139,19 @@ void PressureProjection<Dim>::rightHandSide(StepContext<Dim>& ctx) {
   if (div_.extent(0) != n) div_ = ScalarView("div u*", n);
   if (extrapolateWalls_) extrapolatedWalls(ctx);
   divergence<Dim>(nb, ps.v, divergence_, L_, div_);
-  if (extrapolateWalls_)  // walls stay at rest
+  if (extrapolateWalls_)  // solids keep their own velocity (walls at rest, bodies rigid)
     for (std::size_t a = 0; a < n; ++a)
-      if (ps.kind(a) == static_cast<int>(ParticleKind::Wall))
-        for (int d = 0; d < Dim; ++d) ps.v(a, d) = 0.0;
+      if (solidInPpe(ps, a))
+        for (int d = 0; d < Dim; ++d) ps.v(a, d) = solidV_(a, d);
   // Laplacian solid rows (walls and bodies): the one-sided support of the outer layers makes the
   // renormalised divergence meaningless there, so solids take the plain form with their own
   // (zero or rigid) velocity (or none: no divergence inside a solid).
-  const bool laplacianSolids = !extrapolateWalls_ || (ctx.bodies && !ctx.bodies->empty());
-  if (laplacianSolids && wallDivergence_ != WallDivergence::SameAsFluid) {
+  if (!extrapolateWalls_ && wallDivergence_ != WallDivergence::SameAsFluid) {
     if (wallDiv_.extent(0) != n) wallDiv_ = ScalarView("wall div", n);
     if (wallDivergence_ == WallDivergence::NonConservative)
       divergence<Dim>(nb, ps.v, DivergenceForm::NonConservative, L_, wallDiv_);
     for (std::size_t a = 0; a < n; ++a)
-      if (solidInPpe(ps, a) && !(extrapolateWalls_ && ps.kindOf(a) == ParticleKind::Wall))
-        div_(a) = wallDivergence_ == WallDivergence::Zero ? 0.0 : wallDiv_(a);
+      if (solidInPpe(ps, a)) div_(a) = wallDivergence_ == WallDivergence::Zero ? 0.0 : wallDiv_(a);
   }
 }
 
@@ -158,10 +171,10 @@ double PressureProjection<Dim>::classifyRows(const StepContext<Dim>& ctx) {
     K = c->fullSupportK();
     freeSurface_ = freeSurface_ || c->fixesPressureLevel();
   }
-  // Extrapolated walls: wet ones follow the fluid, dry ones are at ambient pressure.
+  // Extrapolated solids: wet ones follow the fluid, dry ones are at ambient pressure.
   if (extrapolateWalls_)
     for (std::size_t a = 0; a < n; ++a)
-      if (ps.kind(a) == static_cast<int>(ParticleKind::Wall))
+      if (solidInPpe(ps, a))
         rows_[a] = wallWet_[a] ? SurfaceRow::Extrapolated : SurfaceRow::Dirichlet;
   // Without a free surface (closed or periodic boxes) the PPE fixes p only up to a constant:
   // pin the first fluid particle to p = 0.
