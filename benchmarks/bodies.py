@@ -3,7 +3,7 @@
 
   greenhow       Greenhow & Lin at D/dx = 11, 22, 44 (convergence, with run times), a tank twice
                  as wide, the Lattice layout, the Passive Fluid coupling, no added-mass
-                 stabilisation, an inviscid run without shifting (energy drift), the neutral cylinder
+                 stabilisation, an inviscid run (energy drift), the neutral cylinder
   stress         steel (7860) at 5 m/s to the floor, spin 200 rad/s, a light box (200) rising, two
                  cylinders side by side: each must reach its end time
   spin           the cylinder spinning at 200 rad/s with body Viscosity Factor 1 and 100 and the
@@ -15,7 +15,8 @@ Runs go to RUNS/NAME (default output/benchmarks/bodies, ignored by git); two run
 one thread (--jobs). A run whose log says "run finished" is not repeated (--fresh repeats all).
 Writes OUT/bodies.md (the tables) and figures into OUT (default benchmarks/results/):
 greenhow_convergence.png, greenhow_energy.png, stress_bodies.png, spin_bodies.png, slamming.png.
-About 20 minutes on 2 cores. Usage: bodies.py [--only GROUP ...] [--jobs 2] [--fresh] [--out DIR]
+About 30 minutes on 2 cores. Usage: bodies.py [--only GROUP ...] [--jobs 2] [--fresh] [--out DIR]
+[--plunge BINARY] [--report-only]; run the performance group alone on an idle machine.
 """
 import argparse
 import concurrent.futures as cf
@@ -32,7 +33,7 @@ sys.path.insert(0, os.path.join(ROOT, "scripts"))
 import validation_common as vc  # noqa: E402
 
 GL = "examples/greenhow_lin/scene.xml"
-WIDE = ["Domain/Upper Corner={2.05, 0.9}", "Geometry/Blocks/Water/Upper Corner={2.0, 0.3}",
+WIDE = ["Domain/Upper Corner={2.3, 1.2}", "Geometry/Blocks/Water/Upper Corner={2.0, 0.3}",
         "Geometry/Blocks/Tank/Upper Corner={2.0, 0.6}", "Geometry/Blocks/Cylinder/Centre={1.0, 0.355}"]
 SPIN = ["Geometry/Blocks/Cylinder/Initial Angular Velocity={200}", "Time Stepping/End Time=0.08"]
 RUNS = {
@@ -44,7 +45,7 @@ RUNS = {
         "gl_lattice": (GL, ["Geometry/Blocks/Cylinder/Layout=Lattice"]),
         "gl_passive": (GL, ["Rigid Bodies/Pressure Coupling=Passive Fluid"]),
         "gl_explicit": (GL, ["Rigid Bodies/Added Mass Stabilisation=0"]),
-        "gl_inviscid": (GL, ["Fluid/Viscosity=0", "Physics/Modules=Body Force, Free Surface, Pressure Projection, Walls"]),
+        "gl_inviscid": (GL, ["Fluid/Viscosity=0"]),
         "gl_neutral": ("examples/greenhow_lin/neutral.xml", []),
     },
     "stress": {
@@ -85,7 +86,7 @@ def finished(run_dir):
     return os.path.exists(log) and "run finished" in open(log).read()
 
 
-def run_all(names, runs, jobs, fresh):
+def run_all(names, runs, jobs, fresh, plunge=None):
     todo = []
     for group in names:
         for name, (scene, sets) in RUNS[group].items():
@@ -96,7 +97,7 @@ def run_all(names, runs, jobs, fresh):
                 todo.append((name, scene, sets, d))
     print(f"bodies.py: {len(todo)} runs to do, {jobs} at a time", flush=True)
     with cf.ThreadPoolExecutor(jobs) as pool:
-        futures = {pool.submit(vc.run_plunge, s, d, sets, None, 1): n for n, s, sets, d in todo}
+        futures = {pool.submit(vc.run_plunge, s, d, sets, plunge, 1): n for n, s, sets, d in todo}
         for f in cf.as_completed(futures):
             info = f.result()
             print(f"  {futures[f]}: {'ok' if info['ok'] else 'FAILED: ' + str(info['error'])}, "
@@ -127,7 +128,7 @@ def greenhow(runs, out, md):
     md.append("Deviation (simulated - experiment) / D at each reference point with T <= 1.1 (target 0.05):\n")
     variants = [("D/11", "gl_D11"), ("D/22 (default)", "gl_D22"), ("D/44", "gl_D44"), ("D/22, tank 2 m wide", "gl_wide"),
                 ("D/22, Lattice layout", "gl_lattice"), ("D/22, Passive Fluid coupling", "gl_passive"),
-                ("D/22, no added-mass stabilisation", "gl_explicit"), ("D/22, inviscid, no shifting", "gl_inviscid")]
+                ("D/22, no added-mass stabilisation", "gl_explicit"), ("D/22, inviscid", "gl_inviscid")]
     head = "| run | particles | steps | wall [s] | " + " | ".join(f"T = {T:.3f}" for T in ref["T"][use]) + " | max |\n"
     md.append(head + "|" + "---|" * (head.count("|") - 1) + "\n")
     curves = {}
@@ -162,7 +163,7 @@ def greenhow(runs, out, md):
     fig2, ax2 = plt.subplots(figsize=(6, 4))
     md.append("\nTotal energy (fluid + body, kinetic + potential) minus its initial value, over the body's initial "
               "kinetic energy:\n\n| run | max growth | at the end |\n|---|---|---|\n")
-    for label, name in [("D/22 (viscous, shifting)", "gl_D22"), ("D/22 inviscid, no shifting", "gl_inviscid")]:
+    for label, name in [("D/22 (water's viscosity)", "gl_D22"), ("D/22 inviscid", "gl_inviscid")]:
         d = os.path.join(runs, name)
         if not log_info(d)["ok"]:
             continue
@@ -278,9 +279,10 @@ def main():
     ap.add_argument("--runs", default=os.path.join(ROOT, "output/benchmarks/bodies"))
     ap.add_argument("--out", default=os.path.join(HERE, "results"))
     ap.add_argument("--report-only", action="store_true", help="only re-read the runs already there")
+    ap.add_argument("--plunge", help="the plunge binary (default build/plunge; a copy shields a study from a rebuild)")
     args = ap.parse_args()
     if not args.report_only:
-        run_all(args.only, args.runs, args.jobs, args.fresh)
+        run_all(args.only, args.runs, args.jobs, args.fresh, args.plunge)
     os.makedirs(args.out, exist_ok=True)
     md = ["# Rigid-body study (benchmarks/bodies.py)\n\n"]
     for group in args.only:

@@ -1,5 +1,7 @@
 #include "physics/RigidBodies.hpp"
 
+#include "physics/SceneValues.hpp"
+
 #include <Teuchos_Array.hpp>
 
 #include <cmath>
@@ -13,13 +15,6 @@ using Teuchos::Array;
 using Teuchos::ParameterList;
 
 namespace {
-template <int Dim>
-Vec<Dim> vecOf(const ParameterList& list, const std::string& name) {
-  const auto& a = list.get<Array<double>>(name);
-  Vec<Dim> v;
-  for (int d = 0; d < Dim; ++d) v[d] = a[d];
-  return v;
-}
 
 Vec3 add(const Vec3& a, const Vec3& b, double s = 1.0) { return {a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]}; }
 Vec3 sub(const Vec3& a, const Vec3& b) { return add(a, b, -1.0); }
@@ -113,7 +108,7 @@ std::vector<BodySpec<Dim>> bodySpecs(const ParameterList& scene) {
       if (gn > 0) down = to3<Dim>(g), down = {down[0] / gn, down[1] / gn, down[2] / gn};
       s.probes.push_back(supportPoint<Dim>(s.shape, from3<Dim>(transpose(s.orientation.matrix()) * down)));
       const auto& p = b.get<Array<double>>("Probes");
-      for (std::size_t k = 0; k + Dim <= p.size(); k += Dim) {
+      for (long k = 0; k + Dim <= static_cast<long>(p.size()); k += Dim) {
         Vec<Dim> q;
         for (int d = 0; d < Dim; ++d) q[d] = p[k + d];
         s.probes.push_back(q);

@@ -4,6 +4,8 @@
 #include "physics/ModuleRegistry.hpp"
 #include "physics/modules/Modules.hpp"
 
+#include "physics/SceneValues.hpp"
+
 #include <Teuchos_Array.hpp>
 
 #include <algorithm>
@@ -18,13 +20,6 @@ using Teuchos::Array;
 using Teuchos::ParameterList;
 
 namespace {
-template <int Dim>
-Vec<Dim> vecOf(const ParameterList& list, const std::string& name) {
-  const auto& a = list.get<Array<double>>(name);
-  Vec<Dim> v;
-  for (int d = 0; d < Dim; ++d) v[d] = a[d];
-  return v;
-}
 
 double since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -338,14 +333,11 @@ void Simulation<Dim>::step() {
   Kokkos::deep_copy(x0_, ps_.x);
   Kokkos::deep_copy(v0_, ps_.v);
   const double dt = chooseTimeStep();
+  const bool hasBodies = !bodies_.empty();
   StepContext<Dim> ctx{ps_, domain_, *kernel_, list_, x0_, v0_, dx_, rho0_, mu_, gravity_, time_, dt, step_,
-                       StepTimings{}, 0, 0.0};
+                       StepTimings{}, 0, 0.0, hasBodies ? &bodies_ : nullptr, solidForce_, Vec<Dim>{}};
   const bool held = settling();  // bodies wait at rest until the pool has settled (t = 0)
-  if (!bodies_.empty()) {
-    ctx.bodies = &bodies_;
-    ctx.solidForce = solidForce_;
-    Kokkos::deep_copy(solidForce_, 0.0);
-  }
+  if (hasBodies) Kokkos::deep_copy(solidForce_, 0.0);
   try {
     auto t0 = std::chrono::steady_clock::now();
     // r* = r^n + dt u^n (fluid; walls are fixed; bodies move rigidly to R* = R^n + dt V^n).

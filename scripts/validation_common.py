@@ -239,6 +239,16 @@ def finish(fig, png, ok):
     sys.exit(0 if ok else 1)
 
 
+def save_figure(fig, path, dpi=130):
+    """Grid and legend on every axis of FIG, tight layout, saved to PATH (printed)."""
+    for ax in fig.axes:
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=dpi)
+    print(f"plot: {path}")
+
+
 def read_bodies(out_dir):
     """OUT_DIR/bodies.csv as a list (one entry per body index) of {column: array}, one row per step."""
     rows = read_csv(os.path.join(out_dir, "bodies.csv"))

@@ -181,8 +181,31 @@ TEST(RigidBody, SetUpRefusesBodiesThatDoNotFit) {
     }
   };
   expectRefused({"Geometry/Blocks/Cylinder/Centre={0.03, 0.355}"}, "overlaps a wall");
-  expectRefused({"Geometry/Blocks/Cylinder/Centre={0.5, 0.87}"}, "outside the Domain");
+  expectRefused({"Geometry/Blocks/Cylinder/Centre={0.5, 1.17}"}, "outside the Domain");
   expectRefused({"Geometry/Blocks/Cylinder/Semi-Axes={0.055, 0.006}"}, "thinner than the kernel support");
+  // Two bodies on top of each other.
+  const auto two = loadScene(std::string(PLUNGE_SOURCE_DIR) + "/examples/body_stress/two_cylinders.xml",
+                             {"Geometry/Blocks/Right/Centre={0.45, 0.355}"});
+  try {
+    Simulation<2> sim(*two.params);
+    ADD_FAILURE() << "accepted two overlapping bodies";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("overlaps the body 'Right'"), std::string::npos) << e.what();
+  }
+}
+
+// Fixed Degrees Of Freedom hold those velocity components at their initial value while the others
+// respond to the fluid: "x rotation" in the periodic box leaves only the vertical motion free.
+TEST(RigidBody, FixedDegreesOfFreedomKeepTheirInitialVelocity) {
+  const auto scene = loadScene(data("body_periodic_box.xml"), {"Geometry/Blocks/Body/Fixed Degrees Of Freedom=x rotation",
+                                                               "Time Stepping/Maximum Steps=20"});
+  Simulation<2> sim(*scene.params);
+  while (!sim.finished()) sim.step();
+  const auto& b = sim.bodies()[0];
+  EXPECT_EQ(b.V[0], 0.5);
+  EXPECT_EQ(b.Omega[2], 3.0);
+  EXPECT_LT(b.V[1], 0.19);  // the free component lost momentum to the water
+  EXPECT_NE(b.force[0], 0.0);  // the fluid does push along the held axis
 }
 
 // A body lighter than the water (density 200) under water: its added mass exceeds its mass, so
@@ -211,4 +234,24 @@ TEST(RigidBody, LightBodyUnderWaterIsStableWithTheAddedMassStabilisation) {
             << explicitCoupling << " explicit\n";
   EXPECT_LT(stabilised, 0.1);
   EXPECT_GT(explicitCoupling, 0.5);  // the instability the stabilisation removes
+}
+
+// The 3D path end to end: a spinning sphere (lattice layout) dropped into a small tank. After 30
+// steps it is in the water: the fluid pushes it up (it falls slower than in free flight), its
+// spin axis stays where it was (the pressure of a sphere has no torque about its centre: the spin
+// changes by viscosity only, here by under 5 %), and its orientation quaternion stays a unit one.
+TEST(RigidBody, SphereEntersWaterIn3D) {
+  const auto scene = loadScene(data("sphere_drop3d.xml"), {"Time Stepping/Maximum Steps=30"});
+  Simulation<3> sim(*scene.params);
+  while (!sim.finished()) sim.step();
+  const auto& b = sim.bodies()[0];
+  const double t = sim.time();
+  EXPECT_GT(b.force[2], 0.0);
+  EXPECT_GT(b.V[2], -1.0 - 9.81 * t + 0.05);  // decelerated by the water
+  EXPECT_NEAR(b.Omega[0], 3.0, 0.15);
+  EXPECT_NEAR(b.Omega[2], 4.0, 0.2);
+  EXPECT_NEAR(b.q.w * b.q.w + b.q.x * b.q.x + b.q.y * b.q.y + b.q.z * b.q.z, 1.0, 1e-12);
+  std::cout << "sphere after " << sim.stepCount() << " steps (t = " << t << " s): vz = " << b.V[2]
+            << " m/s (free flight " << -1.0 - 9.81 * t << "), fz = " << b.force[2] << " N, omega = (" << b.Omega[0]
+            << ", " << b.Omega[1] << ", " << b.Omega[2] << ")\n";
 }

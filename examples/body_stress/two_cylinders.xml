@@ -5,8 +5,8 @@
   <Parameter name="Name" type="string" value="two_cylinders"/>
   <ParameterList name="Domain">
     <Parameter name="Dimension" type="int" value="2"/>
-    <Parameter name="Lower Corner" type="Array(double)" value="{-0.05, -0.05}"/>
-    <Parameter name="Upper Corner" type="Array(double)" value="{1.05, 0.9}"/>
+    <Parameter name="Lower Corner" type="Array(double)" value="{-0.3, -0.05}"/>
+    <Parameter name="Upper Corner" type="Array(double)" value="{1.3, 1.2}"/>
   </ParameterList>
   <ParameterList name="Fluid">
     <Parameter name="Density" type="double" value="1000.0"/>

@@ -67,11 +67,7 @@ def main():
         ax.set_xlabel(r"$T = t\,\sqrt{g/D}$")
         ax.set_ylabel(r"penetration $(y_0 - y)/D$")
         ax.set_xlim(0, max(1.25, args.t_max))
-        ax.grid(alpha=0.3)
-        ax.legend()
-        fig.tight_layout()
-        fig.savefig(args.plot, dpi=130)
-        print(f"plot: {args.plot}")
+        vc.save_figure(fig, args.plot)
     sys.exit(0 if ok else 1)
 
 

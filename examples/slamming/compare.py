@@ -74,11 +74,7 @@ def main():
         ax.set_xlabel("penetration h/D")
         ax.set_ylabel(r"$C_s = F / (\frac{1}{2}\rho V^2 D)$")
         ax.set_ylim(0, 10)
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(args.plot, dpi=130)
-        print(f"plot: {args.plot}")
+        vc.save_figure(fig, args.plot)
     sys.exit(0 if ok else 1)
 
 

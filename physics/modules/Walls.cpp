@@ -74,7 +74,8 @@ void Walls<Dim>::apply(StepContext<Dim>& ctx) {
   }
   for (const auto& box : boxes_) {
     for (std::size_t a = 0; a < ps.nOwned; ++a) {
-      if (ps.kind(a) != static_cast<int>(ParticleKind::Fluid)) continue;
+      // Only beside the wall: splash flying over the top of a wall has not crossed it.
+      if (ps.kind(a) != static_cast<int>(ParticleKind::Fluid) || !alongside(box, &ps.x(a, 0))) continue;
       for (int d = 0; d < Dim; ++d) {
         // Beyond a walled face by more than half a spacing: inside the first wall layer.
         const bool crossed = (box.faces[d][0] && ps.x(a, d) < box.lo[d] - 0.5 * dx_) ||
