@@ -91,6 +91,12 @@ RCP<const ParameterList> blockValidParameters(int dim) {
            "Body: Free (moved by the fluid's force, gravity and contacts) or Prescribed (keeps its Initial "
            "Velocity and Initial Angular Velocity, e.g. entry at constant speed; the force is still measured)",
            oneOf({"Free", "Prescribed"}));
+    b->set("Settling", "Held",
+           "Body, while the scene settles (Time Stepping/Settling Time): Held (a fixed solid at its place, at "
+           "rest) or Free (it settles with the pool: moved by the fluid and gravity, its velocity damped like "
+           "the fluid's; a floating body finds its discrete equilibrium); both take their Initial Velocity "
+           "and spin at t = 0",
+           oneOf({"Held", "Free"}));
     b->set("Fixed Degrees Of Freedom", "",
            "Body: velocity components held at their initial value, from: x y rotation (2D), x y z rx ry rz "
            "rotation (3D); e.g. \"x rotation\" lets a body move only vertically");
@@ -205,7 +211,7 @@ RCP<const ParameterList> sceneValidParameters() {
     pr.set("Wall Pressure", "Laplacian",
            "Solid rows of the PPE (walls, and bodies with the Solid coupling): Laplacian (Koshizuka: solids "
            "solve the same equation, symmetric matrix) or Extrapolated (Adami et al. 2012: p_w = Shepard "
-           "average of the fluid's p + rho (g - a_w).(x_w - x_f), a_w the solid's acceleration, "
+           "average of the fluid's p + rho (g - a_w).(x_w - x_f), a_w a body's centripetal acceleration, "
            "hydrostatically exact; the matrix is not symmetric: use BiCGStab or GMRES)",
            oneOf({"Laplacian", "Extrapolated"}));
     pr.set("Wall Divergence", "Non-Conservative",

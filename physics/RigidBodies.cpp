@@ -15,10 +15,8 @@ using Teuchos::Array;
 using Teuchos::ParameterList;
 
 namespace {
-
 Vec3 add(const Vec3& a, const Vec3& b, double s = 1.0) { return {a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]}; }
 Vec3 sub(const Vec3& a, const Vec3& b) { return add(a, b, -1.0); }
-double dot3(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 // "x rotation" -> held velocity components (x y z, rotation about x y z); "rotation" holds every
 // rotation, rx/ry/rz one axis (3D).
@@ -96,6 +94,7 @@ std::vector<BodySpec<Dim>> bodySpecs(const ParameterList& scene) {
       s.density = b.get<double>("Density");
       s.viscosityFactor = b.get<double>("Viscosity Factor");
       s.motion = b.get<std::string>("Motion") == "Prescribed" ? BodyMotion::Prescribed : BodyMotion::Free;
+      s.settlesWithPool = b.get<std::string>("Settling") == "Free";
       s.fixed = parseFixed<Dim>(b.get<std::string>("Fixed Degrees Of Freedom"));
       s.layout = bodyLayoutFromName(b.get<std::string>("Layout"));
       s.conformingLayers = b.get<int>("Conforming Layers");
@@ -154,12 +153,12 @@ Vec3 RigidBody<Dim>::worldPoint(const Vec<Dim>& shapePoint) const {
 
 template <int Dim>
 double RigidBody<Dim>::translationalEnergy() const {
-  return 0.5 * mass * dot3(V, V);
+  return 0.5 * mass * dot<3>(V, V);
 }
 
 template <int Dim>
 double RigidBody<Dim>::rotationalEnergy() const {
-  return 0.5 * dot3(Omega, inertiaWorld() * Omega);
+  return 0.5 * dot<3>(Omega, inertiaWorld() * Omega);
 }
 
 template <int Dim>
@@ -170,7 +169,7 @@ std::string describe(const RigidBody<Dim>& b) {
   s << "body '" << b.spec.name << "': " << b.end - b.begin << " particles ("
     << (b.spec.layout == BodyLayout::Lattice ? "Lattice" : "Conforming") << "), mass " << b.mass << " kg"
     << (Dim == 2 ? "/m" : "") << " (shape " << exactMass << ", " << std::showpos << 100.0 * (b.mass / exactMass - 1.0)
-    << std::noshowpos << " %), centre of mass " << std::sqrt(dot3(b.shapeFromCom, b.shapeFromCom))
+    << std::noshowpos << " %), centre of mass " << std::sqrt(dot<3>(b.shapeFromCom, b.shapeFromCom))
     << " m from the shape's centre";
   // Exact inertia about the shape's centre: I_ii = rho (sum of the other two J).
   for (int i = Dim == 2 ? 2 : 0; i < 3; ++i) {
@@ -227,7 +226,7 @@ RigidBodies<Dim>::RigidBodies(std::vector<BodySpec<Dim>> specs, const ParticleSe
       for (int i2 = 0; i2 < 3; ++i2)
         for (int j = 0; j < 3; ++j)
           if (Dim == 3 || (i2 == 2 && j == 2))
-            b.inertia[i2][j] += m * ((i2 == j ? dot3(l, l) : 0.0) - l[i2] * l[j]) + (i2 == j ? own : 0.0);
+            b.inertia[i2][j] += m * ((i2 == j ? dot<3>(l, l) : 0.0) - l[i2] * l[j]) + (i2 == j ? own : 0.0);
     }
     Vec3 c{};
     for (int d = 0; d < Dim; ++d) c[d] = com[d] - b.spec.centre[d];
@@ -263,10 +262,10 @@ void RigidBodies<Dim>::place(ParticleSet<Dim>& ps, const RigidBody<Dim>& b, cons
 }
 
 template <int Dim>
-void RigidBodies<Dim>::predict(ParticleSet<Dim>& ps, VectorView<Dim> v0, double dt, bool held) {
+void RigidBodies<Dim>::predict(ParticleSet<Dim>& ps, VectorView<Dim> v0, double dt, bool settling) {
   saved_ = bodies_;
   for (auto& b : bodies_) {
-    if (held) {
+    if (held(b, settling)) {
       // Settling: the body is a fixed solid; its state waits for t = 0.
       RigidBody<Dim> still = b;
       still.V = still.Omega = Vec3{};
@@ -281,11 +280,12 @@ void RigidBodies<Dim>::predict(ParticleSet<Dim>& ps, VectorView<Dim> v0, double 
 
 template <int Dim>
 void RigidBodies<Dim>::predictVelocity(ParticleSet<Dim>& ps, const Vec<Dim>& bodyAcceleration, double dt,
-                                       bool held) const {
-  if (held) return;
-  for (const auto& b : bodies_)
+                                       bool settling) const {
+  for (const auto& b : bodies_) {
+    if (held(b, settling)) continue;
     for (std::size_t k = b.begin; k < b.end; ++k)
       for (int d = 0; d < Dim; ++d) ps.v(k, d) += dt * bodyAcceleration[d];
+  }
 }
 
 template <int Dim>
@@ -316,7 +316,7 @@ void RigidBodies<Dim>::advance(RigidBody<Dim>& b, const Vec3& accel, const Vec3&
 
 template <int Dim>
 void RigidBodies<Dim>::correct(ParticleSet<Dim>& ps, const Neighbourhood<Dim>& nb, const VectorView<Dim>& solidForce,
-                               const Vec<Dim>& bodyAcceleration, double dt, bool held) {
+                               const Vec<Dim>& bodyAcceleration, double dt, bool settling) {
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     auto& b = bodies_[i];
     const auto& n = saved_[i];
@@ -337,18 +337,18 @@ void RigidBodies<Dim>::correct(ParticleSet<Dim>& ps, const Neighbourhood<Dim>& n
       b.A[d] = (b.force[d] / b.mass + k * n.A[d]) / (1.0 + k);
       b.Alpha[d] = (phi[d] + k * n.Alpha[d]) / (1.0 + k);
     }
-    if (held) continue;
+    if (held(b, settling)) continue;
     const Vec3 a = add(to3<Dim>(bodyAcceleration), b.A);
     const Vec3 alpha = sub(b.Alpha, Iinv * cross(n.Omega, I * n.Omega));
     b.V = n.V;
     b.Omega = n.Omega;
     advance(b, a, alpha, dt, b.V, b.Omega);
   }
-  if (held) return;
-  contact(ps, nb);
+  contact(ps, nb, settling);
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     auto& b = bodies_[i];
     const auto& n = saved_[i];
+    if (held(b, settling)) continue;
     for (int d = 0; d < 3; ++d) b.X[d] = n.X[d] + 0.5 * dt * (n.V[d] + b.V[d]);
     const Vec3 turn = {0.5 * dt * (n.Omega[0] + b.Omega[0]), 0.5 * dt * (n.Omega[1] + b.Omega[1]),
                        0.5 * dt * (n.Omega[2] + b.Omega[2])};
@@ -358,7 +358,7 @@ void RigidBodies<Dim>::correct(ParticleSet<Dim>& ps, const Neighbourhood<Dim>& n
 }
 
 template <int Dim>
-void RigidBodies<Dim>::contact(const ParticleSet<Dim>& ps, const Neighbourhood<Dim>& nb) {
+void RigidBodies<Dim>::contact(const ParticleSet<Dim>& ps, const Neighbourhood<Dim>& nb, bool settling) {
   struct Patch {
     Vec3 normal{}, point{};
     double weight = 0.0;
@@ -366,7 +366,7 @@ void RigidBodies<Dim>::contact(const ParticleSet<Dim>& ps, const Neighbourhood<D
   const double d0 = contactDistance_;
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     auto& b = bodies_[i];
-    if (b.spec.motion == BodyMotion::Prescribed) continue;
+    if (b.spec.motion == BodyMotion::Prescribed || held(b, settling)) continue;
     std::map<int, Patch> patches;  // by the other solid: -1 walls, else the body index
     for (std::size_t k = b.begin; k < b.end; ++k)
       nb.forEachNeighbour(k, [&](int c, const Vec<Dim>& rkc, double r, const Vec<Dim>&) {
@@ -383,19 +383,21 @@ void RigidBodies<Dim>::contact(const ParticleSet<Dim>& ps, const Neighbourhood<D
         p.weight += w;
       });
     for (auto& [other, p] : patches) {
-      const double len = std::sqrt(dot3(p.normal, p.normal));
+      const double len = std::sqrt(dot<3>(p.normal, p.normal));
       if (len == 0.0) continue;
       const Vec3 n = {p.normal[0] / len, p.normal[1] / len, p.normal[2] / len};
       const Vec3 x = {p.point[0] / p.weight, p.point[1] / p.weight, p.point[2] / p.weight};
-      RigidBody<Dim>* o = other >= 0 && bodies_[other].spec.motion == BodyMotion::Free ? &bodies_[other] : nullptr;
+      RigidBody<Dim>* o = other >= 0 && bodies_[other].spec.motion == BodyMotion::Free && !held(bodies_[other], settling)
+                              ? &bodies_[other]
+                              : nullptr;
       Vec3 vrel = b.velocityAt(x);
       if (other >= 0) vrel = sub(vrel, bodies_[other].velocityAt(x));
-      const double vn = dot3(vrel, n);
+      const double vn = dot<3>(vrel, n);
       if (vn >= 0.0) continue;  // separating
       // Impulse J n at x: J = -(1 + e) v_n / (1/M + (r x n) . I^-1 (r x n) [+ the other body's]).
       auto invMass = [&](const RigidBody<Dim>& body) {
         const Vec3 rn = cross(sub(x, body.X), n);
-        return 1.0 / body.mass + dot3(rn, inverseInertia(body.inertiaWorld()) * rn);
+        return 1.0 / body.mass + dot<3>(rn, inverseInertia(body.inertiaWorld()) * rn);
       };
       const double J = -(1.0 + restitution_) * vn / (invMass(b) + (o ? invMass(*o) : 0.0));
       auto kick = [&](RigidBody<Dim>& body, double s) {
@@ -413,6 +415,24 @@ void RigidBodies<Dim>::contact(const ParticleSet<Dim>& ps, const Neighbourhood<D
 }
 
 template <int Dim>
+void RigidBodies<Dim>::startSettling() {
+  for (auto& b : bodies_)
+    if (b.spec.settlesWithPool) b.V = b.Omega = Vec3{};
+}
+
+template <int Dim>
+void RigidBodies<Dim>::settle(ParticleSet<Dim>& ps, double factor, bool atRest) {
+  for (auto& b : bodies_) {
+    if (!b.spec.settlesWithPool) continue;
+    for (int d = 0; d < 3; ++d) {
+      b.V[d] = atRest ? b.spec.velocity[d] : factor * b.V[d];
+      b.Omega[d] = atRest ? b.spec.angularVelocity[d] : factor * b.Omega[d];
+    }
+    place(ps, b, nullptr);
+  }
+}
+
+template <int Dim>
 void RigidBodies<Dim>::restore(ParticleSet<Dim>& ps) {
   if (saved_.size() != bodies_.size()) return;
   bodies_ = saved_;
@@ -422,14 +442,14 @@ void RigidBodies<Dim>::restore(ParticleSet<Dim>& ps) {
 template <int Dim>
 void RigidBodies<Dim>::keepFluidOutside(ParticleSet<Dim>& ps) const {
   for (const auto& b : bodies_) {
-    const double reach = b.spec.shape.boundingRadius() + std::sqrt(dot3(b.shapeFromCom, b.shapeFromCom));
+    const double reach = b.spec.shape.boundingRadius() + std::sqrt(dot<3>(b.shapeFromCom, b.shapeFromCom));
     const Mat3 R = b.rotation(), Rt = transpose(R);
 #pragma omp parallel for schedule(static)
     for (std::size_t a = 0; a < ps.nOwned; ++a) {
       if (ps.kindOf(a) != ParticleKind::Fluid) continue;
       Vec3 r{};
       for (int d = 0; d < Dim; ++d) r[d] = ps.x(a, d) - b.X[d];
-      if (dot3(r, r) > reach * reach) continue;
+      if (dot<3>(r, r) > reach * reach) continue;
       const Vec3 local = add(Rt * r, b.shapeFromCom);
       const double sd = b.spec.shape.signedDistance(from3<Dim>(local));
       if (sd >= 0.0) continue;
@@ -440,7 +460,7 @@ void RigidBodies<Dim>::keepFluidOutside(ParticleSet<Dim>& ps) const {
         x[d] = ps.x(a, d);
         u[d] = ps.v(a, d);
       }
-      const double un = dot3(sub(u, b.velocityAt(x)), n);
+      const double un = dot<3>(sub(u, b.velocityAt(x)), n);
       if (un < 0.0)
         for (int d = 0; d < Dim; ++d) ps.v(a, d) -= un * n[d];
     }
@@ -451,7 +471,7 @@ template <int Dim>
 void RigidBodies<Dim>::checkNoFluidInside(const ParticleSet<Dim>& ps) const {
   const double dx = contactDistance_;
   for (const auto& b : bodies_) {
-    const double reach = b.spec.shape.boundingRadius() + dx + std::sqrt(dot3(b.shapeFromCom, b.shapeFromCom));
+    const double reach = b.spec.shape.boundingRadius() + dx + std::sqrt(dot<3>(b.shapeFromCom, b.shapeFromCom));
     for (std::size_t a = 0; a < ps.nOwned; ++a) {
       if (ps.kindOf(a) != ParticleKind::Fluid) continue;
       double r2 = 0.0;

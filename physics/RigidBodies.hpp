@@ -46,6 +46,7 @@ struct BodySpec {
   double density = 1000.0;
   double viscosityFactor = 1.0;  // body particles' viscosity in the viscous term / the fluid's
   BodyMotion motion = BodyMotion::Free;
+  bool settlesWithPool = false;  // Settling = Free: it moves (damped) while the scene settles
   std::array<bool, 6> fixed{};  // velocity components held: x y z, rotation about x y z
   Vec3 velocity{}, angularVelocity{};
   std::vector<Vec<Dim>> probes;  // body frame, about the shape's centre; the first is the lowest point
@@ -119,14 +120,19 @@ class RigidBodies {
   // Viscosity factor of particle b's body (1 for a non-body particle).
   double viscosityFactor(const ParticleSet<Dim>& ps, int b) const;
 
-  // The stages of the step. `held`: while the scene settles (t < 0) the bodies stay where they
-  // are, at rest. `x0`/`v0` are r^n, u^n of the step; predict writes the bodies' particles into
+  // The stages of the step. `settling`: while the scene settles (t < 0) a body with Settling =
+  // Held stays where it is, at rest; one with Settling = Free moves with the pool, damped by
+  // settle(). `x0`/`v0` are r^n, u^n of the step; predict writes the bodies' particles into
   // ps.x/ps.v and v0 (their rigid u^n at the predicted positions, as the viscous term reads it).
-  void predict(ParticleSet<Dim>& ps, VectorView<Dim> v0, double dt, bool held);
+  void predict(ParticleSet<Dim>& ps, VectorView<Dim> v0, double dt, bool settling);
   // Passive Fluid coupling: the body particles' u* = u^n + dt f_B, as the fluid's (after the predictor).
-  void predictVelocity(ParticleSet<Dim>& ps, const Vec<Dim>& bodyAcceleration, double dt, bool held) const;
+  void predictVelocity(ParticleSet<Dim>& ps, const Vec<Dim>& bodyAcceleration, double dt, bool settling) const;
   void correct(ParticleSet<Dim>& ps, const Neighbourhood<Dim>& nb, const VectorView<Dim>& solidForce,
-               const Vec<Dim>& bodyAcceleration, double dt, bool held);
+               const Vec<Dim>& bodyAcceleration, double dt, bool settling);
+  // Settling = Free bodies while the scene settles: at rest when it starts, V and Omega times `factor`
+  // after each step (the fluid's damping), and their Initial Velocity and spin at t = 0 (`atRest`).
+  void startSettling();
+  void settle(ParticleSet<Dim>& ps, double factor, bool atRest);
   // Puts every body's particles at its pose with its rigid velocity.
   void place(ParticleSet<Dim>& ps) const {
     for (const auto& b : bodies_) place(ps, b, nullptr);
@@ -163,7 +169,8 @@ class RigidBodies {
 
  private:
   void place(ParticleSet<Dim>& ps, const RigidBody<Dim>& b, const VectorView<Dim>* v0) const;
-  void contact(const ParticleSet<Dim>& ps, const Neighbourhood<Dim>& nb);
+  static bool held(const RigidBody<Dim>& b, bool settling) { return settling && !b.spec.settlesWithPool; }
+  void contact(const ParticleSet<Dim>& ps, const Neighbourhood<Dim>& nb, bool settling);
   void sumLoads(const ParticleSet<Dim>& ps, const VectorView<Dim>& solidForce, RigidBody<Dim>& b) const;
   void advance(RigidBody<Dim>& b, const Vec3& accel, const Vec3& angularAccel, double dt, Vec3& V, Vec3& Omega) const;
 

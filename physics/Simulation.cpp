@@ -2,9 +2,8 @@
 
 #include "core/Geometry.hpp"
 #include "physics/ModuleRegistry.hpp"
-#include "physics/modules/Modules.hpp"
-
 #include "physics/SceneValues.hpp"
+#include "physics/modules/Modules.hpp"
 
 #include <Teuchos_Array.hpp>
 
@@ -20,7 +19,6 @@ using Teuchos::Array;
 using Teuchos::ParameterList;
 
 namespace {
-
 double since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -189,6 +187,7 @@ Simulation<Dim>::Simulation(const ParameterList& scene) : scene_(scene) {
   bodyNoPenetration_ = rb.get<bool>("No Penetration");
   bodies_.setAddedMassStabilisation(rb.get<double>("Added Mass Stabilisation"), rho0_);
   checkBodies();
+  if (settling()) bodies_.startSettling();
   bodies_.place(ps_);
   try {
     search_->build(ps_, list_);  // fails now, not at step 1, if the scene puts particles outside
@@ -325,6 +324,7 @@ void Simulation<Dim>::settle(double dt, bool atRest) {
   for (std::size_t a = 0; a < ps_.nOwned; ++a)
     if (isFluid(ps_, a))
       for (int d = 0; d < Dim; ++d) ps_.v(a, d) *= f;
+  bodies_.settle(ps_, f, atRest);
 }
 
 template <int Dim>
@@ -336,7 +336,7 @@ void Simulation<Dim>::step() {
   const bool hasBodies = !bodies_.empty();
   StepContext<Dim> ctx{ps_, domain_, *kernel_, list_, x0_, v0_, dx_, rho0_, mu_, gravity_, time_, dt, step_,
                        StepTimings{}, 0, 0.0, hasBodies ? &bodies_ : nullptr, solidForce_, Vec<Dim>{}};
-  const bool held = settling();  // bodies wait at rest until the pool has settled (t = 0)
+  const bool settlingStep = settling();  // bodies with Settling = Held wait at rest until t = 0
   if (hasBodies) Kokkos::deep_copy(solidForce_, 0.0);
   try {
     auto t0 = std::chrono::steady_clock::now();
@@ -344,7 +344,7 @@ void Simulation<Dim>::step() {
     for (std::size_t a = 0; a < n; ++a)
       if (isFluid(ps_, a))
         for (int d = 0; d < Dim; ++d) ps_.x(a, d) = x0_(a, d) + dt * v0_(a, d);
-    bodies_.predict(ps_, v0_, dt, held);
+    bodies_.predict(ps_, v0_, dt, settlingStep);
     wrapPeriodic();
     ctx.timings.other += since(t0);
 
@@ -354,12 +354,12 @@ void Simulation<Dim>::step() {
 
     for (auto& m : modules_)
       if (m->stage() == Stage::Predictor) m->apply(ctx);
-    if (passiveBodies_) bodies_.predictVelocity(ps_, ctx.bodyAcceleration, dt, held);
+    if (passiveBodies_) bodies_.predictVelocity(ps_, ctx.bodyAcceleration, dt, settlingStep);
     for (auto& m : modules_)
       if (m->stage() == Stage::Projection) m->apply(ctx);
     // V^{n+1}, R^{n+1}: the bodies' corrector with the whole fluid force (and contacts).
     t0 = std::chrono::steady_clock::now();
-    bodies_.correct(ps_, ctx.nb(), solidForce_, ctx.bodyAcceleration, dt, held);
+    bodies_.correct(ps_, ctx.nb(), solidForce_, ctx.bodyAcceleration, dt, settlingStep);
 
     // r^{n+1} = r^n + dt/2 (u^n + u^{n+1}).
     for (std::size_t a = 0; a < n; ++a)

@@ -83,8 +83,10 @@ void PressureProjection<Dim>::extrapolatedWalls(StepContext<Dim>& ctx) {
   // Adami et al. (2012): a solid particle s (wall, or body with the Solid coupling) takes the
   // Shepard average over its fluid neighbours f of p_f + rho_f (a_f - a_s).(x_s - x_f), a_f =
   // (u*_f - u^n_f)/dt the fluid's predictor acceleration (gravity, viscosity) and a_s the solid's
-  // own (0 for a wall; for a body its last acceleration at x_s, with the centripetal and angular
-  // parts: the effective gravity of its frame). In the divergence it moves with its own velocity
+  // own: 0 for a wall, the centripetal Omega x (Omega x r) for a body. A free body's translational
+  // and angular acceleration are left out: they come from the force this pressure gives, and fed
+  // back they made a floating cylinder settling with the pool unstable (its kinetic energy grew
+  // 1e6-fold in 19 steps at D/dx = 10). In the divergence the solid moves with its own velocity
   // plus the fluid's average predictor increment, so the body force is not counted twice (once in
   // the solid's pressure, once as a velocity jump).
   auto& ps = ctx.ps;
@@ -101,8 +103,7 @@ void PressureProjection<Dim>::extrapolatedWalls(StepContext<Dim>& ctx) {
       const auto& body = (*ctx.bodies)[ps.body(a)];
       Vec3 r{};
       for (int d = 0; d < Dim; ++d) r[d] = ps.x(a, d) - body.X[d];
-      const Vec3 spin = cross(body.Alpha, r), centripetal = cross(body.Omega, cross(body.Omega, r));
-      for (int d = 0; d < Dim; ++d) as[d] = ctx.bodyAcceleration[d] + body.A[d] + spin[d] + centripetal[d];
+      as = cross(body.Omega, cross(body.Omega, r));
     }
     double w = 0.0, s = 0.0;
     Vec<Dim> du{};
