@@ -50,7 +50,8 @@ RUNS = {
     },
     "stress": {
         "steel_floor": (GL, ["Geometry/Blocks/Cylinder/Density=7860", "Geometry/Blocks/Cylinder/Initial Velocity={0, -5}",
-                             "Time Stepping/End Time=0.3"]),
+                             "Time Stepping/End Time=0.3", "Domain/Lower Corner={-2, -0.05}",
+                             "Domain/Upper Corner={3, 5}"]),
         "spin_200": (GL, SPIN),
         "light_box": ("examples/body_stress/light_box.xml", []),
         "two_cylinders": ("examples/body_stress/two_cylinders.xml", []),

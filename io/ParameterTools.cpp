@@ -484,6 +484,9 @@ std::optional<any> convertedLike(const any& like, const std::string& text) {
 
 // Below a pass-through sublist nothing may say the type: take the narrowest reading of the text.
 any inferredValue(const std::string& text) {
+  const auto first = text.find_first_not_of(" \t");
+  if (first != std::string::npos && text[first] == '{')
+    if (const auto value = parseDoubleArray(text)) return any(*value);  // {1, 2}: Array(double)
   if (const auto value = parseNumber<int>(text)) return any(*value);
   if (const auto value = parseNumber<double>(text)) return any(*value);
   if (const auto value = parseBool(text)) return any(*value);

@@ -27,7 +27,8 @@ Teuchos::RCP<Teuchos::ParameterList> readParameterFile(const std::string& path,
 // Applies one override "Sublist/Sub-sublist/Parameter Name=VALUE" (split at the first '='; the path at
 // '/'; surrounding blanks of names and value are ignored). The value is converted to the type of the
 // entry of that name in `valid`; below a pass-through sublist of `valid` the type comes from the entry
-// already in `list`, else from a default in `valid`, else it is inferred (int, double, bool, string).
+// already in `list`, else from a default in `valid`, else it is inferred ({...} Array(double), int, double,
+// bool, string).
 // Ranges are not checked here: validateAndFillDefaults does that afterwards. Throws InputError for a
 // malformed assignment, a path not in `valid`, or a value that does not convert; `list` is then unchanged.
 void applyOverride(Teuchos::ParameterList& list, const Teuchos::ParameterList& valid,

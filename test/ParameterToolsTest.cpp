@@ -487,7 +487,11 @@ TEST(ApplyOverride, IntoPassThroughSublistInfersOrKeepsType) {
   applyOverride(list, valid, "Linear Solver/Belos/Orthogonalization=ICGS");   // inferred: string
   applyOverride(list, valid, "Linear Solver/Belos/Deep/Level=4");             // sublists below are free
   applyOverride(list, valid, "Linear Solver/Belos/Maximum Iterations=1");     // type from valid's default
+  applyOverride(list, valid, "Linear Solver/Belos/Shift={200, -1.5}");        // inferred: Array(double)
   const ParameterList& belos = list.sublist("Linear Solver").sublist("Belos");
+  ASSERT_TRUE(belos.isType<Teuchos::Array<double>>("Shift"));
+  EXPECT_EQ(belos.get<Teuchos::Array<double>>("Shift").size(), 2);
+  EXPECT_DOUBLE_EQ(belos.get<Teuchos::Array<double>>("Shift")[1], -1.5);
   ASSERT_TRUE(belos.isType<double>("Convergence Tolerance"));
   EXPECT_DOUBLE_EQ(belos.get<double>("Convergence Tolerance"), 1.0);
   EXPECT_EQ(belos.get<int>("Verbosity"), 33);
