@@ -261,6 +261,21 @@ void RigidBodies<Dim>::place(ParticleSet<Dim>& ps, const RigidBody<Dim>& b, cons
   }
 }
 
+// Added moment of inertia (about z) of the water around a body in 2D potential flow: an ellipse of
+// semi-axes a, b has pi/8 rho (a^2 - b^2)^2 per metre (zero for a circle); a box takes the ellipse
+// of its half sizes (an estimate). 3D: zero for a sphere, else the body's own Izz scaled by the
+// density ratio (a conservative estimate until 3D shapes are measured).
+template <int Dim>
+double RigidBodies<Dim>::rotationalAddedInertia(const RigidBody<Dim>& b) const {
+  const auto& h = b.spec.shape.half;
+  if constexpr (Dim == 2) {
+    return M_PI / 8.0 * fluidDensity_ * std::pow(h[0] * h[0] - h[1] * h[1], 2);
+  } else {
+    const bool sphere = b.spec.shape.type == ShapeType::Ellipsoid && h[0] == h[1] && h[1] == h[2];
+    return sphere ? 0.0 : fluidDensity_ / b.spec.density * b.inertia[2][2];
+  }
+}
+
 template <int Dim>
 void RigidBodies<Dim>::predict(ParticleSet<Dim>& ps, VectorView<Dim> v0, double dt, bool settling) {
   saved_ = bodies_;
@@ -324,7 +339,9 @@ void RigidBodies<Dim>::correct(ParticleSet<Dim>& ps, const Neighbourhood<Dim>& n
     const Mat3 I = b.inertiaWorld(), Iinv = inverseInertia(I);
     // Added-mass stabilisation of the fluid's part of the acceleration, F / M and I^-1 tau:
     // (M + m~) A^{n+1} = F + m~ A^n with m~ = c max(0, rho_fluid V - M), c times the mass of water
-    // the body displaces beyond its own (the rotation likewise with its inertia). The fluid's force lags the body's
+    // the body displaces beyond its own; the rotation likewise with the added moment of inertia of
+    // its shape (rotationalAddedInertia: none for a circle, whose pressure has no torque, so its spin
+    // is not filtered: the filter's lag made a floating cylinder's roll grow at ~1/s). The fluid's force lags the body's
     // acceleration by a step (it reacts to the velocity the PPE saw), so the explicit update A = F/M
     // alternates and grows once the added mass m_a exceeds M; with m~ >= m_a / 2 it is damped, with
     // m~ = m_a it gives the coupled acceleration at once, and a steady force is unchanged, as is
@@ -332,10 +349,11 @@ void RigidBodies<Dim>::correct(ParticleSet<Dim>& ps, const Neighbourhood<Dim>& n
     // fluid gave by m~ dt (A^N - A^0): bounded, not a drift. Held bodies keep the filter running,
     // so that a release starts from the settled force.
     const double k = addedMassFactor_ * std::max(0.0, fluidDensity_ / b.spec.density - 1.0);  // m~ / M
+    const double kRot = addedMassFactor_ * std::max(0.0, rotationalAddedInertia(b) / b.inertia[2][2] - 1.0);
     const Vec3 phi = Iinv * b.torque;
     for (int d = 0; d < 3; ++d) {
       b.A[d] = (b.force[d] / b.mass + k * n.A[d]) / (1.0 + k);
-      b.Alpha[d] = (phi[d] + k * n.Alpha[d]) / (1.0 + k);
+      b.Alpha[d] = (phi[d] + kRot * n.Alpha[d]) / (1.0 + kRot);
     }
     if (held(b, settling)) continue;
     const Vec3 a = add(to3<Dim>(bodyAcceleration), b.A);

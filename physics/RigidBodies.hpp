@@ -170,6 +170,7 @@ class RigidBodies {
  private:
   void place(ParticleSet<Dim>& ps, const RigidBody<Dim>& b, const VectorView<Dim>* v0) const;
   static bool held(const RigidBody<Dim>& b, bool settling) { return settling && !b.spec.settlesWithPool; }
+  double rotationalAddedInertia(const RigidBody<Dim>& b) const;
   void contact(const ParticleSet<Dim>& ps, const Neighbourhood<Dim>& nb, bool settling);
   void sumLoads(const ParticleSet<Dim>& ps, const VectorView<Dim>& solidForce, RigidBody<Dim>& b) const;
   void advance(RigidBody<Dim>& b, const Vec3& accel, const Vec3& angularAccel, double dt, Vec3& V, Vec3& Omega) const;
