@@ -9,7 +9,8 @@
 // Then M dV/dt = F + M g and d(I Omega)/dt = tau, integrated with the fluid's predictor-
 // corrector inside the step (Simulation::step):
 //   predict:    R* = R^n + dt V^n, q* = rot(dt Omega^n) q^n; particles placed rigidly with u^n
-//   correct:    V^{n+1} = V^n + dt (g + F / M), F = F_visc + F_p       (after the projection)
+//   correct:    V^{n+1} = V^n + dt (g + A), A = F / M filtered for light bodies (added mass, in
+//               correct()), F = F_visc + F_p                             (after the projection)
 //               R^{n+1} = R^n + dt/2 (V^n + V^{n+1}), q^{n+1} = rot(dt/2 (Omega^n + Omega^{n+1})) q^n
 // The projection sees the body at u^n (not at u^n + dt g, as the fluid's u*): the fluid's pressure
 // then carries exactly the load of the body's acceleration, so a body in equilibrium (floating)
