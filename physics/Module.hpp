@@ -7,6 +7,7 @@
 #include "physics/FreeSurface.hpp"
 #include "physics/Neighbourhood.hpp"
 #include "physics/RigidBodies.hpp"
+#include "physics/WallBox.hpp"
 
 #include <Teuchos_ParameterList.hpp>
 
@@ -51,6 +52,8 @@ struct StepContext {
   const RigidBodies<Dim>* bodies = nullptr;
   VectorView<Dim> solidForce;
   Vec<Dim> bodyAcceleration{};
+  // The scene's wall boxes (read once by the Simulation).
+  const std::vector<WallBox<Dim>>* walls = nullptr;
 
   Neighbourhood<Dim> nb() const { return {ps, list, kernel, domain}; }
 };

@@ -177,6 +177,7 @@ Simulation<Dim>::Simulation(const ParameterList& scene) : scene_(scene) {
   kernel_ = std::make_unique<Kernel<Dim>>(kernelTypeFromName(k.get<std::string>("Type")), h);
   search_ = std::make_unique<NeighbourSearch<Dim>>(domain_, kernel_->supportRadius());
   const Lattice lattice = sceneLattice(scene);
+  walls_ = wallBoxes<Dim>(scene);
   std::vector<BodySpec<Dim>> specs = bodySpecs<Dim>(scene);
   ps_ = buildSceneParticles<Dim>(scene, lattice, specs);
   if (ps_.count(ParticleKind::Fluid) == 0) throw std::invalid_argument("the scene has no fluid particles");
@@ -335,7 +336,7 @@ void Simulation<Dim>::step() {
   const double dt = chooseTimeStep();
   const bool hasBodies = !bodies_.empty();
   StepContext<Dim> ctx{ps_, domain_, *kernel_, list_, x0_, v0_, dx_, rho0_, mu_, gravity_, time_, dt, step_,
-                       StepTimings{}, 0, 0.0, hasBodies ? &bodies_ : nullptr, solidForce_, Vec<Dim>{}};
+                       StepTimings{}, 0, 0.0, hasBodies ? &bodies_ : nullptr, solidForce_, Vec<Dim>{}, &walls_};
   const bool settlingStep = settling();  // bodies with Settling = Held wait at rest until t = 0
   if (hasBodies) Kokkos::deep_copy(solidForce_, 0.0);
   try {

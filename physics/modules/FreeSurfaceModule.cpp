@@ -24,7 +24,6 @@ FreeSurfaceSettings settingsFrom(const Teuchos::ParameterList& scene) {
 template <int Dim>
 FreeSurfaceModule<Dim>::FreeSurfaceModule(const ModuleSetup& s)
     : condition_(settingsFrom(s.scene), s.kernel<Dim>(), s.lattice),
-      walls_(wallBoxes<Dim>(s.scene)),
       lattice_(s.lattice),
       wallCorrection_(s.scene.sublist("Free Surface").get<bool>("Wall Correction")),
       etaOverH_(s.scene.sublist("Pressure").get<double>("Laplacian Eta")),
@@ -56,7 +55,7 @@ void FreeSurfaceModule<Dim>::computeWallFluidSide(const StepContext<Dim>& ctx) {
       if (body) {
         fluidSide = shape->signedDistance(q) > 0.0;
       } else {
-        for (const auto& w : walls_) {
+        for (const auto& w : *ctx.walls) {
           bool in = true;
           for (int d = 0; d < Dim; ++d) in = in && q[d] > w.lo[d] && q[d] < w.hi[d];
           fluidSide = fluidSide || in;
@@ -73,7 +72,7 @@ template <int Dim>
 void FreeSurfaceModule<Dim>::classifyRows(const StepContext<Dim>& ctx, std::vector<SurfaceRow>& rows,
                                           std::vector<double>& missing) {
   condition_.classify(ctx.nb(), ctx.rho0, rows, &missing, passiveBodies_);
-  const bool solids = !walls_.empty() || (ctx.bodies && !ctx.bodies->empty());
+  const bool solids = !ctx.walls->empty() || (ctx.bodies && !ctx.bodies->empty());
   if (!wallCorrection_ || !solids || condition_.settings().method != FreeSurfaceMethod::NairTomar) return;
   // Solids above the water (walls, bodies leaving it): the fluid side of their support is air. The
   // missing fluid neighbours are taken at p = 0, as for fluid particles, so their pressure there is

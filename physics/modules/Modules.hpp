@@ -24,19 +24,6 @@ class BodyForce : public Module<Dim> {
   double rampTime_, startTime_;
 };
 
-// The wall blocks of a scene: boxes whose walled faces carry wall-particle layers.
-template <int Dim>
-struct WallBox {
-  std::string name;
-  Vec<Dim> lo, hi;
-  BoxFaces<Dim> faces;
-  int layers = 0;
-  // Distance from x to the nearest walled face: > 0 inside the box, < 0 inside the wall.
-  double faceDistance(const double* x) const;
-};
-template <int Dim>
-std::vector<WallBox<Dim>> wallBoxes(const Teuchos::ParameterList& scene);
-
 // "Viscosity": Morris (1997) viscous term. Reads Fluid/Viscosity and Physics/Viscosity.
 template <int Dim>
 class Viscosity : public Module<Dim> {
@@ -47,7 +34,6 @@ class Viscosity : public Module<Dim> {
   void apply(StepContext<Dim>& ctx) override;
 
  private:
-  std::vector<WallBox<Dim>> walls_;
   bool mirror_, bodyMirror_;
   double betaMax_;
   std::vector<double> wallDistance_;  // per particle, distance to the nearest walled face
@@ -74,7 +60,6 @@ class FreeSurfaceModule : public Module<Dim> {
   void computeWallFluidSide(const StepContext<Dim>& ctx);
 
   FreeSurfaceCondition<Dim> condition_;
-  std::vector<WallBox<Dim>> walls_;
   Lattice lattice_;
   bool wallCorrection_;
   double etaOverH_;
@@ -126,7 +111,7 @@ class PressureProjection : public Module<Dim> {
   PressureSystem system_;
 };
 
-// "Walls": checks that no fluid particle crosses a wall block. Reads Geometry/Blocks (Kind = Wall).
+// "Walls": checks that no fluid particle crosses a wall block (StepContext::walls).
 template <int Dim>
 class Walls : public Module<Dim> {
  public:
@@ -137,7 +122,6 @@ class Walls : public Module<Dim> {
 
  private:
   bool alongside(const WallBox<Dim>& box, const double* x) const;
-  std::vector<WallBox<Dim>> boxes_;
   double dx_;
   bool noPenetration_;
 };
@@ -158,10 +142,5 @@ class Shifting : public Module<Dim> {
   VectorView<Dim> shift_;
   TensorView<Dim> L_, gradU_;
 };
-
-// "left right bottom" -> walled faces (2D: left/right = x-/x+, bottom/top = y-/y+;
-// 3D: front/back = y-/y+, bottom/top = z-/z+). Throws std::invalid_argument on unknown words.
-template <int Dim>
-BoxFaces<Dim> parseWalledFaces(const std::string& text);
 
 }  // namespace plunge

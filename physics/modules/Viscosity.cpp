@@ -18,8 +18,7 @@ namespace plunge {
 
 template <int Dim>
 Viscosity<Dim>::Viscosity(const ModuleSetup& s)
-    : walls_(wallBoxes<Dim>(s.scene)),
-      mirror_(s.scene.sublist("Physics").sublist("Viscosity").get<std::string>("Wall Velocity") == "Mirror"),
+    : mirror_(s.scene.sublist("Physics").sublist("Viscosity").get<std::string>("Wall Velocity") == "Mirror"),
       bodyMirror_(s.scene.sublist("Physics").sublist("Viscosity").get<std::string>("Body Velocity") == "Mirror"),
       betaMax_(s.scene.sublist("Physics").sublist("Viscosity").get<double>("Mirror Limit")) {}
 
@@ -31,12 +30,13 @@ void Viscosity<Dim>::apply(StepContext<Dim>& ctx) {
   const double eta2 = std::pow(kDefaultEtaOverH * ctx.kernel.h(), 2);
   const auto& u = ctx.v0;
   const RigidBodies<Dim>* bodies = ctx.bodies && !ctx.bodies->empty() ? ctx.bodies : nullptr;
-  const bool mirror = mirror_ && !walls_.empty(), bodyMirror = bodyMirror_ && bodies;
+  const auto& walls = *ctx.walls;
+  const bool mirror = mirror_ && !walls.empty(), bodyMirror = bodyMirror_ && bodies;
   if (mirror) {
     // Distance of every particle to the nearest walled face (wall particles: outside, > 0).
     wallDistance_.assign(ps.size(), 1e300);
     for (std::size_t a = 0; a < ps.size(); ++a)
-      for (const auto& w : walls_) {
+      for (const auto& w : walls) {
         const double d = w.faceDistance(&ps.x(a, 0));
         wallDistance_[a] = std::min(wallDistance_[a], std::abs(d));
       }

@@ -46,8 +46,7 @@ std::vector<WallBox<Dim>> wallBoxes(const Teuchos::ParameterList& scene) {
 
 template <int Dim>
 Walls<Dim>::Walls(const ModuleSetup& s)
-    : boxes_(wallBoxes<Dim>(s.scene)),
-      dx_(s.dx),
+    : dx_(s.dx),
       noPenetration_(s.scene.sublist("Physics").sublist("Walls").get<bool>("No Penetration")) {}
 
 template <int Dim>
@@ -56,7 +55,7 @@ void Walls<Dim>::apply(StepContext<Dim>& ctx) {
   if (noPenetration_) {
     // Kinematic no-penetration: a fluid particle that moved past a walled face (half a spacing
     // from the first wall layer) is put back on it and loses its velocity into the wall.
-    for (const auto& box : boxes_)
+    for (const auto& box : *ctx.walls)
 #pragma omp parallel for schedule(static)
       for (std::size_t a = 0; a < ps.nOwned; ++a) {
         if (ps.kind(a) != static_cast<int>(ParticleKind::Fluid) || !alongside(box, &ps.x(a, 0))) continue;
@@ -72,7 +71,7 @@ void Walls<Dim>::apply(StepContext<Dim>& ctx) {
         }
       }
   }
-  for (const auto& box : boxes_) {
+  for (const auto& box : *ctx.walls) {
     for (std::size_t a = 0; a < ps.nOwned; ++a) {
       // Only beside the wall: splash flying over the top of a wall has not crossed it.
       if (ps.kind(a) != static_cast<int>(ParticleKind::Fluid) || !alongside(box, &ps.x(a, 0))) continue;
