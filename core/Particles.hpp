@@ -18,6 +18,11 @@ enum class ParticleKind : int { Fluid = 0, Wall = 1, Body = 2 };
 // Walls and bodies are solids: they take part in the PPE with a prescribed (wall: zero, body:
 // rigid) velocity, count as present support at the free surface and are never corrected.
 inline bool isSolid(ParticleKind k) { return k != ParticleKind::Fluid; }
+// A solid row of the pressure equation: walls, and bodies unless they take part as fluid of their
+// own density (Rigid Bodies/Pressure Coupling = Passive Fluid, `passiveBodies`).
+inline bool solidInPpe(ParticleKind k, bool passiveBodies) {
+  return k == ParticleKind::Wall || (k == ParticleKind::Body && !passiveBodies);
+}
 
 const char* toString(ParticleKind kind);
 

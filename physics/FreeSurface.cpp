@@ -120,9 +120,7 @@ void FreeSurfaceCondition<Dim>::classify(const Neighbourhood<Dim>& nb, double rh
   const SurfaceRow mark =
       method == FreeSurfaceMethod::NairTomar ? SurfaceRow::Corrected : SurfaceRow::Dirichlet;
   for (std::size_t a = 0; a < n; ++a)
-    if ((nb.particles.kindOf(a) == ParticleKind::Fluid || (bodiesAsFluid && nb.particles.kindOf(a) == ParticleKind::Body)) &&
-        indicator(a) < threshold_)
-      rows[a] = mark;
+    if (!solidInPpe(nb.particles.kindOf(a), bodiesAsFluid) && indicator(a) < threshold_) rows[a] = mark;
 
   const double width = settings_.transitionWidth;
   if (method != FreeSurfaceMethod::NairTomar || width <= 0.0 || missing == nullptr) return;

@@ -199,7 +199,7 @@ struct GradientPairs {
   bool term(std::size_t a, int b, GradientForm form, const Vec<Dim>& g, Vec<Dim>& out) const {
     const double rhoA = ps.rho(a), pA = p(a);
     if (dryWallsAreAir && form == GradientForm::Symmetric && !ps.solid(a) && p(b) <= 0.0 &&
-        (ps.kindOf(b) == ParticleKind::Wall || (ps.kindOf(b) == ParticleKind::Body && !passiveBodies)))
+        solidInPpe(ps.kindOf(b), passiveBodies))
       return false;
     double w = 0.0;
     Vec<Dim> gb = g;

@@ -104,7 +104,8 @@ std::vector<BodySpec<Dim>> bodySpecs(const ParameterList& scene) {
       // The first probe: the lowest surface point (along gravity, or -y without it) at the start.
       Vec3 down{0, Dim == 2 ? -1.0 : 0.0, Dim == 3 ? -1.0 : 0.0};
       const double gn = std::sqrt(dot<Dim>(g, g));
-      if (gn > 0) down = to3<Dim>(g), down = {down[0] / gn, down[1] / gn, down[2] / gn};
+      if (gn > 0)
+        for (int d = 0; d < Dim; ++d) down[d] = g[d] / gn;
       s.probes.push_back(supportPoint<Dim>(s.shape, from3<Dim>(transpose(s.orientation.matrix()) * down)));
       const auto& p = b.get<Array<double>>("Probes");
       for (long k = 0; k + Dim <= static_cast<long>(p.size()); k += Dim) {
@@ -139,11 +140,20 @@ Vec3 RigidBody<Dim>::velocityAt(const Vec3& x) const {
 }
 
 template <int Dim>
-double RigidBody<Dim>::signedDistance(const double* x) const {
+Vec3 RigidBody<Dim>::shapeFrame(const double* x) const {
   Vec3 r{};
   for (int d = 0; d < Dim; ++d) r[d] = x[d] - X[d];
-  const Vec3 s = add(transpose(rotation()) * r, shapeFromCom);
-  return spec.shape.signedDistance(from3<Dim>(s));
+  return add(transpose(rotation()) * r, shapeFromCom);
+}
+
+template <int Dim>
+double RigidBody<Dim>::signedDistance(const double* x) const {
+  return spec.shape.signedDistance(from3<Dim>(shapeFrame(x)));
+}
+
+template <int Dim>
+double RigidBody<Dim>::reach() const {
+  return spec.shape.boundingRadius() + std::sqrt(dot<3>(shapeFromCom, shapeFromCom));
 }
 
 template <int Dim>
@@ -319,13 +329,12 @@ void RigidBodies<Dim>::sumLoads(const ParticleSet<Dim>& ps, const VectorView<Dim
 }
 
 template <int Dim>
-void RigidBodies<Dim>::advance(RigidBody<Dim>& b, const Vec3& accel, const Vec3& angularAccel, double dt, Vec3& V,
-                               Vec3& Omega) const {
+void RigidBodies<Dim>::advance(RigidBody<Dim>& b, const Vec3& accel, const Vec3& angularAccel, double dt) const {
   // Held components (Fixed Degrees Of Freedom) and prescribed bodies keep their velocity.
   if (b.spec.motion == BodyMotion::Prescribed) return;
   for (int d = 0; d < 3; ++d) {
-    if (!b.spec.fixed[d]) V[d] += dt * accel[d];
-    if (!b.spec.fixed[3 + d]) Omega[d] += dt * angularAccel[d];
+    if (!b.spec.fixed[d]) b.V[d] += dt * accel[d];
+    if (!b.spec.fixed[3 + d]) b.Omega[d] += dt * angularAccel[d];
   }
 }
 
@@ -358,9 +367,7 @@ void RigidBodies<Dim>::correct(ParticleSet<Dim>& ps, const Neighbourhood<Dim>& n
     if (held(b, settling)) continue;
     const Vec3 a = add(to3<Dim>(bodyAcceleration), b.A);
     const Vec3 alpha = sub(b.Alpha, Iinv * cross(n.Omega, I * n.Omega));
-    b.V = n.V;
-    b.Omega = n.Omega;
-    advance(b, a, alpha, dt, b.V, b.Omega);
+    advance(b, a, alpha, dt);  // from V^n, Omega^n: predict() moved only the pose
   }
   contact(ps, nb, settling);
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
@@ -460,15 +467,15 @@ void RigidBodies<Dim>::restore(ParticleSet<Dim>& ps) {
 template <int Dim>
 void RigidBodies<Dim>::keepFluidOutside(ParticleSet<Dim>& ps) const {
   for (const auto& b : bodies_) {
-    const double reach = b.spec.shape.boundingRadius() + std::sqrt(dot<3>(b.shapeFromCom, b.shapeFromCom));
-    const Mat3 R = b.rotation(), Rt = transpose(R);
+    const double reach = b.reach();
+    const Mat3 R = b.rotation();
 #pragma omp parallel for schedule(static)
     for (std::size_t a = 0; a < ps.nOwned; ++a) {
       if (ps.kindOf(a) != ParticleKind::Fluid) continue;
       Vec3 r{};
       for (int d = 0; d < Dim; ++d) r[d] = ps.x(a, d) - b.X[d];
       if (dot<3>(r, r) > reach * reach) continue;
-      const Vec3 local = add(Rt * r, b.shapeFromCom);
+      const Vec3 local = b.shapeFrame(&ps.x(a, 0));
       const double sd = b.spec.shape.signedDistance(from3<Dim>(local));
       if (sd >= 0.0) continue;
       const Vec3 n = R * to3<Dim>(b.spec.shape.outwardNormal(from3<Dim>(local)));
@@ -489,7 +496,7 @@ template <int Dim>
 void RigidBodies<Dim>::checkNoFluidInside(const ParticleSet<Dim>& ps) const {
   const double dx = contactDistance_;
   for (const auto& b : bodies_) {
-    const double reach = b.spec.shape.boundingRadius() + dx + std::sqrt(dot<3>(b.shapeFromCom, b.shapeFromCom));
+    const double reach = b.reach() + dx;
     for (std::size_t a = 0; a < ps.nOwned; ++a) {
       if (ps.kindOf(a) != ParticleKind::Fluid) continue;
       double r2 = 0.0;

@@ -88,8 +88,12 @@ struct RigidBody {
   Mat3 rotation() const { return q.matrix(); }
   Mat3 inertiaWorld() const;
   Vec3 velocityAt(const Vec3& x) const;
+  // A world point in the shape's frame (about the shape's centre).
+  Vec3 shapeFrame(const double* x) const;
   // Signed distance of a world point to the body's surface (< 0 inside).
   double signedDistance(const double* x) const;
+  // Radius about X of a ball that holds the body (a cheap test before a signed distance).
+  double reach() const;
   // A world point of the body's frame (offset from the shape's centre, as probes are given).
   Vec3 worldPoint(const Vec<Dim>& shapePoint) const;
   double translationalEnergy() const;
@@ -174,7 +178,8 @@ class RigidBodies {
   double rotationalAddedInertia(const RigidBody<Dim>& b) const;
   void contact(const ParticleSet<Dim>& ps, const Neighbourhood<Dim>& nb, bool settling);
   void sumLoads(const ParticleSet<Dim>& ps, const VectorView<Dim>& solidForce, RigidBody<Dim>& b) const;
-  void advance(RigidBody<Dim>& b, const Vec3& accel, const Vec3& angularAccel, double dt, Vec3& V, Vec3& Omega) const;
+  // V += dt accel, Omega += dt angularAccel on the components that are free.
+  void advance(RigidBody<Dim>& b, const Vec3& accel, const Vec3& angularAccel, double dt) const;
 
   std::vector<RigidBody<Dim>> bodies_;
   std::vector<RigidBody<Dim>> saved_;  // the state at the start of the step

@@ -42,7 +42,7 @@ void FreeSurfaceModule<Dim>::computeWallFluidSide(const StepContext<Dim>& ctx) {
   wallSideF_.assign(ps.nOwned, 0.0);
   for (std::size_t a = 0; a < ps.nOwned; ++a) {
     const ParticleKind kind = ps.kindOf(a);
-    if (!isSolid(kind) || (passiveBodies_ && kind == ParticleKind::Body)) continue;
+    if (!solidInPpe(kind, passiveBodies_)) continue;
     const bool body = kind == ParticleKind::Body;
     const Shape<Dim>* shape = body ? &(*ctx.bodies)[ps.body(a)].spec.shape : nullptr;
     Vec<Dim> centre;
@@ -84,7 +84,7 @@ void FreeSurfaceModule<Dim>::classifyRows(const StepContext<Dim>& ctx, std::vect
   const double threshold = condition_.settings().supportThreshold;
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < ps.nOwned; ++a) {
-    if (!ps.solid(a) || wallSideW_[a] <= 0.0 || (passiveBodies_ && ps.kindOf(a) == ParticleKind::Body)) continue;
+    if (!solidInPpe(ps.kindOf(a), passiveBodies_) || wallSideW_[a] <= 0.0) continue;
     double w = 0.0, f = 0.0;
     nb.forEachNeighbour(a, [&](int b, const Vec<Dim>& rab, double r, const Vec<Dim>& g) {
       if (ps.kind(b) != static_cast<int>(ParticleKind::Fluid)) return;

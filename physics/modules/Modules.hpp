@@ -95,7 +95,6 @@ class PressureProjection : public Module<Dim> {
   bool dryWallsAreAir_ = true;  // "Dry Wall Gradient = Air"
   bool freeSurface_ = false;    // a pressure condition fixes p = 0 at a free surface
   bool passiveBodies_ = false;  // Rigid Bodies/Pressure Coupling = Passive Fluid
-  bool solidInPpe(const ParticleSet<Dim>& ps, std::size_t a) const;
   double densityRelaxation_ = 0.0, shepard0_ = 1.0;
   ScalarView shepard_;
   std::vector<double> wallRhs_;

@@ -42,13 +42,6 @@ PressureProjection<Dim>::PressureProjection(const ModuleSetup& s,
             surfaceGradient_ == GradientForm::Corrected;
 }
 
-// A solid row of the PPE: walls, and bodies unless they are passive fluid (their rows are then
-// the fluid's, with their own density and u* = u^n + dt g).
-template <int Dim>
-bool PressureProjection<Dim>::solidInPpe(const ParticleSet<Dim>& ps, std::size_t a) const {
-  return ps.kindOf(a) == ParticleKind::Wall || (ps.kindOf(a) == ParticleKind::Body && !passiveBodies_);
-}
-
 template <int Dim>
 std::string PressureProjection<Dim>::solverDescription() const {
   return solver_.description();
@@ -97,7 +90,7 @@ void PressureProjection<Dim>::extrapolatedWalls(StepContext<Dim>& ctx) {
   if (solidV_.extent(0) != n) solidV_ = VectorView<Dim>("solid velocity", n);
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
-    if (!solidInPpe(ps, a)) continue;
+    if (!solidInPpe(ps.kindOf(a), passiveBodies_)) continue;
     Vec3 as{};
     if (ps.kindOf(a) == ParticleKind::Body) {
       const auto& body = (*ctx.bodies)[ps.body(a)];
@@ -142,7 +135,7 @@ void PressureProjection<Dim>::rightHandSide(StepContext<Dim>& ctx) {
   divergence<Dim>(nb, ps.v, divergence_, L_, div_);
   if (extrapolateWalls_)  // solids keep their own velocity (walls at rest, bodies rigid)
     for (std::size_t a = 0; a < n; ++a)
-      if (solidInPpe(ps, a))
+      if (solidInPpe(ps.kindOf(a), passiveBodies_))
         for (int d = 0; d < Dim; ++d) ps.v(a, d) = solidV_(a, d);
   // Laplacian solid rows (walls and bodies): the one-sided support of the outer layers makes the
   // renormalised divergence meaningless there, so solids take the plain form with their own
@@ -152,7 +145,7 @@ void PressureProjection<Dim>::rightHandSide(StepContext<Dim>& ctx) {
     if (wallDivergence_ == WallDivergence::NonConservative)
       divergence<Dim>(nb, ps.v, DivergenceForm::NonConservative, L_, wallDiv_);
     for (std::size_t a = 0; a < n; ++a)
-      if (solidInPpe(ps, a)) div_(a) = wallDivergence_ == WallDivergence::Zero ? 0.0 : wallDiv_(a);
+      if (solidInPpe(ps.kindOf(a), passiveBodies_)) div_(a) = wallDivergence_ == WallDivergence::Zero ? 0.0 : wallDiv_(a);
   }
 }
 
@@ -175,7 +168,7 @@ double PressureProjection<Dim>::classifyRows(const StepContext<Dim>& ctx) {
   // Extrapolated solids: wet ones follow the fluid, dry ones are at ambient pressure.
   if (extrapolateWalls_)
     for (std::size_t a = 0; a < n; ++a)
-      if (solidInPpe(ps, a))
+      if (solidInPpe(ps.kindOf(a), passiveBodies_))
         rows_[a] = wallWet_[a] ? SurfaceRow::Extrapolated : SurfaceRow::Dirichlet;
   // Without a free surface (closed or periodic boxes) the PPE fixes p only up to a constant:
   // pin the first fluid particle to p = 0.
@@ -219,7 +212,7 @@ void PressureProjection<Dim>::correctVelocity(StepContext<Dim>& ctx) {
   // A solid cannot pull the fluid: negative wall and body pressure (the fluid leaving the solid) is
   // clipped; with Clamp Fluid Suction the fluid's own tension is clipped too (tensile instability).
   for (std::size_t a = 0; a < n; ++a)
-    if ((clampWallSuction_ && solidInPpe(ps, a)) || (clampFluidSuction_ && !ps.solid(a))) ps.p(a) = std::max(0.0, ps.p(a));
+    if ((clampWallSuction_ && solidInPpe(ps.kindOf(a), passiveBodies_)) || (clampFluidSuction_ && !ps.solid(a))) ps.p(a) = std::max(0.0, ps.p(a));
   const bool dryAir = dryWallsAreAir_ && freeSurface_;
   gradient<Dim>(ctx.nb(), ps.p, bulkGradient_, surfaceGradient_, mask_, L_, gradP_, dryAir, passiveBodies_);
   // What the fluid receives from a body, the body receives back (Eq. 16 from the fluid side).

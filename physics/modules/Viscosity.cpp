@@ -42,15 +42,22 @@ void Viscosity<Dim>::apply(StepContext<Dim>& ctx) {
       }
   }
   if (bodyMirror) {
-    // Distance of every particle to the surface of the nearest body, and which body.
+    // Distance of every particle to the surface of the nearest body; only read for the pairs of a
+    // body particle, so only within a kernel support of a body's reach.
     bodyDistance_.assign(ps.size(), 1e300);
+    const double R = ctx.kernel.supportRadius();
     for (std::size_t a = 0; a < ps.size(); ++a) {
       if (ps.kindOf(a) == ParticleKind::Body) {
         bodyDistance_[a] = std::abs((*bodies)[ps.body(a)].signedDistance(&ps.x(a, 0)));
         continue;
       }
-      for (std::size_t i = 0; i < bodies->size(); ++i)
-        bodyDistance_[a] = std::min(bodyDistance_[a], std::abs((*bodies)[i].signedDistance(&ps.x(a, 0))));
+      for (std::size_t i = 0; i < bodies->size(); ++i) {
+        const auto& body = (*bodies)[i];
+        double r2 = 0.0;
+        for (int d = 0; d < Dim; ++d) r2 += std::pow(ps.x(a, d) - body.X[d], 2);
+        if (r2 > std::pow(body.reach() + R, 2)) continue;
+        bodyDistance_[a] = std::min(bodyDistance_[a], std::abs(body.signedDistance(&ps.x(a, 0))));
+      }
     }
   }
   const double dmin = 0.25 * ctx.dx;
