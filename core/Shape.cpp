@@ -47,6 +47,13 @@ Vec<2> ellipseFoot(double a, double b, double px, double py) {
 // Area of the inner parallel set at depth d of a convex shape with area A and perimeter P
 // (Steiner: exact while d is at most the smallest radius of curvature).
 double innerArea(double A, double P, double d) { return A - P * d + M_PI * d * d; }
+
+// How far x lies beyond the box's face on its side of axis d (< 0 inside); an open face is at
+// infinity.
+template <int Dim>
+double beyondFace(const Shape<Dim>& s, const Vec<Dim>& x, int d) {
+  return s.open[d][x[d] > 0.0] ? -1e300 : std::abs(x[d]) - s.half[d];
+}
 }  // namespace
 
 template <int Dim>
@@ -54,7 +61,7 @@ double Shape<Dim>::signedDistance(const Vec<Dim>& x) const {
   if (type == ShapeType::Box) {
     double outside2 = 0.0, inside = -1e300;
     for (int d = 0; d < Dim; ++d) {
-      const double q = std::abs(x[d]) - half[d];
+      const double q = beyondFace<Dim>(*this, x, d);
       if (q > 0) outside2 += q * q;
       inside = std::max(inside, q);
     }
@@ -83,7 +90,7 @@ Vec<Dim> Shape<Dim>::outwardNormal(const Vec<Dim>& x) const {
     Vec<Dim> q;
     bool outside = false;
     for (int d = 0; d < Dim; ++d) {
-      q[d] = std::abs(x[d]) - half[d];
+      q[d] = beyondFace<Dim>(*this, x, d);
       outside = outside || q[d] > 0;
     }
     if (outside) {

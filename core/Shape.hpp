@@ -1,6 +1,6 @@
 // The shape of a solid in its own frame: centred at the origin, its first semi-axis along x.
-// One abstraction for every solid of a scene (a body's box or ellipse/circle now; sphere and
-// ellipsoid in 3D): the signed distance to its surface (< 0 inside), the outward normal, its
+// One abstraction for every solid of a scene (a body's box or ellipse/circle, a wall's container;
+// sphere and ellipsoid in 3D): the signed distance to its surface (< 0 inside), the outward normal, its
 // exact area/volume and second moments (to report how far a particle layout is from them), and
 // the two particle layouts a body can be built from:
 //   Lattice:    the scene's lattice points inside the shape (a staircase surface);
@@ -10,6 +10,7 @@
 //               lattice. A box's conforming layout is its square lattice fitted to the edges.
 #pragma once
 
+#include "core/Geometry.hpp"
 #include "core/Lattice.hpp"
 #include "core/Types.hpp"
 
@@ -34,6 +35,9 @@ template <int Dim>
 struct Shape {
   ShapeType type = ShapeType::Ellipsoid;
   Vec<Dim> half{};  // Box: half the edge lengths; Ellipsoid: the semi-axes
+  // Box faces at infinity (a tank's open top): the box extends without bound through them, so the
+  // distance and normal see only the closed faces. Containers only (a body is closed).
+  BoxFaces<Dim> open{};
 
   // Signed distance from x (body frame) to the surface: < 0 inside. Exact for boxes, circles,
   // spheres and ellipses (Newton on the foot point); first-order for 3D ellipsoids.

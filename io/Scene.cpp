@@ -72,9 +72,10 @@ RCP<const ParameterList> blockValidParameters(int dim) {
     };
     auto b = rcp(new ParameterList("Block"));
     b->set("Kind", "Fluid",
-           "Fluid: fill the shape with fluid; Wall: layers of wall particles around a box; Body: a rigid body "
-           "of the shape, made of particles, moved as a whole by the fluid's force (it displaces the fluid "
-           "where they overlap)",
+           "Fluid: fill the shape with fluid (not beyond a wall's surface); Wall: a container, layers of wall "
+           "particles outside the shape (a Box's Walled Faces, an Ellipsoid all round), the fluid inside; "
+           "Body: a rigid body of the shape, made of particles, moved as a whole by the fluid's force (it "
+           "displaces the fluid where they overlap)",
            oneOf({"Fluid", "Wall", "Body"}));
     b->set("Shape", "Box", "Box (Lower/Upper Corner) or Ellipsoid (Centre/Semi-Axes: ellipse in 2D)",
            oneOf({"Box", "Ellipsoid"}));
@@ -130,8 +131,8 @@ RCP<const ParameterList> blockValidParameters(int dim) {
     b->set("Layers", 3, "Wall: number of wall-particle layers (the kernel support needs >= 2h/dx)",
            intRange(1, 20));
     b->set("Walled Faces", "left right bottom",
-           "Wall: faces of the box that carry walls, from: left right bottom top front back "
-           "(x-, x+, y-, y+ in 2D; y-/y+ are front/back and bottom/top are z-/z+ in 3D)");
+           "Wall, Shape = Box: faces of the box that carry walls (the others are open), from: left right "
+           "bottom top front back (x-, x+, y-, y+ in 2D; y-/y+ are front/back and bottom/top are z-/z+ in 3D)");
     return RCP<const ParameterList>(b);
   };
   static const RCP<const ParameterList> valid[2] = {make(2), make(3)};

@@ -7,7 +7,7 @@
 #include "physics/FreeSurface.hpp"
 #include "physics/Neighbourhood.hpp"
 #include "physics/RigidBodies.hpp"
-#include "physics/WallBox.hpp"
+#include "physics/Wall.hpp"
 
 #include <Teuchos_ParameterList.hpp>
 
@@ -53,7 +53,7 @@ struct StepContext {
   VectorView<Dim> solidForce;
   Vec<Dim> bodyAcceleration{};
   // The scene's wall boxes (read once by the Simulation).
-  const std::vector<WallBox<Dim>>* walls = nullptr;
+  const std::vector<Wall<Dim>>* walls = nullptr;
 
   Neighbourhood<Dim> nb() const { return {ps, list, kernel, domain}; }
 };

@@ -69,29 +69,7 @@ std::vector<std::string> splitModuleList(const std::string& list) {
 
 std::vector<std::string> moduleNames() { return ModuleRegistry<2>::instance().names(); }
 
-template <int Dim>
-BoxFaces<Dim> parseWalledFaces(const std::string& text) {
-  BoxFaces<Dim> faces{};
-  std::stringstream ss(text);
-  std::string w;
-  const int vertical = Dim - 1;
-  while (ss >> w) {
-    if (w == "left") faces[0][0] = true;
-    else if (w == "right") faces[0][1] = true;
-    else if (w == "bottom") faces[vertical][0] = true;
-    else if (w == "top") faces[vertical][1] = true;
-    else if (Dim == 3 && w == "front") faces[1][0] = true;
-    else if (Dim == 3 && w == "back") faces[1][1] = true;
-    else
-      throw std::invalid_argument("unknown wall face '" + w + "'; allowed: left right bottom top" +
-                                  std::string(Dim == 3 ? " front back" : ""));
-  }
-  return faces;
-}
-
 template class ModuleRegistry<2>;
 template class ModuleRegistry<3>;
-template BoxFaces<2> parseWalledFaces<2>(const std::string&);
-template BoxFaces<3> parseWalledFaces<3>(const std::string&);
 
 }  // namespace plunge

@@ -57,13 +57,20 @@ ParticleSet<Dim> buildSceneParticles(const ParameterList& scene, const Lattice& 
   const double rho = scene.sublist("Fluid").get<double>("Density");
   const auto& blocks = scene.sublist("Geometry").sublist("Blocks");
   ParticleBuilder<Dim> builder;
-  // Bodies displace the fluid: fluid points inside a body's shape are not made.
-  auto outsideBodies = [&](std::vector<Vec<Dim>> pts) {
-    if (bodies.empty()) return pts;
+  const std::vector<Wall<Dim>> walls = sceneWalls<Dim>(scene);  // in block order
+  std::size_t nextWall = 0;
+  // The fluid fills its block where it is inside a wall's container (if the scene has walls), not in
+  // another wall's layers, and not inside a body's shape.
+  auto solidFree = [&](std::vector<Vec<Dim>> pts) {
     std::vector<Vec<Dim>> kept;
-    for (const auto& x : pts)
-      if (std::none_of(bodies.begin(), bodies.end(), [&](const auto& b) { return b.signedDistance(x) < 0.0; }))
+    for (const auto& x : pts) {
+      auto beyond = [&](const Wall<Dim>& w) { return w.fluidDistance(x.data()) < 0.0; };
+      auto inLayers = [&](const Wall<Dim>& w) { return beyond(w) && w.alongside(x.data(), 0.0); };
+      const bool contained = walls.empty() || !std::all_of(walls.begin(), walls.end(), beyond);
+      if (contained && std::none_of(walls.begin(), walls.end(), inLayers) &&
+          std::none_of(bodies.begin(), bodies.end(), [&](const auto& b) { return b.signedDistance(x) < 0.0; }))
         kept.push_back(x);
+    }
     return kept;
   };
   // Initial velocity per block: u = U + rate * (x - centre), applied after building.
@@ -76,21 +83,18 @@ ParticleSet<Dim> buildSceneParticles(const ParameterList& scene, const Lattice& 
     const Vec<Dim> lo = vecOf<Dim>(b, "Lower Corner"), hi = vecOf<Dim>(b, "Upper Corner");
     try {
       if (b.get<std::string>("Kind") == "Body") continue;  // below, after the fluid and walls
-      if (b.get<std::string>("Kind") == "Wall") {
-        if (!box) throw std::invalid_argument("wall blocks must have Shape = Box");
-        builder.addWithVolume(wallLayers<Dim>(lo, hi, lattice, b.get<int>("Layers"),
-                                              parseWalledFaces<Dim>(b.get<std::string>("Walled Faces"))),
-                              ParticleKind::Wall, rho, volume);
+      if (b.get<std::string>("Kind") == "Wall") {  // the lattice continued beyond the walled surface
+        builder.addWithVolume(walls[nextWall++].particles(lattice), ParticleKind::Wall, rho, volume);
         continue;
       }
       Motion m;
       m.begin = builder.size();
       Vec<Dim> centre = vecOf<Dim>(b, "Centre");
       if (box) {
-        builder.addWithVolume(outsideBodies(fillBox<Dim>(lo, hi, lattice)), ParticleKind::Fluid, rho, volume);
+        builder.addWithVolume(solidFree(fillBox<Dim>(lo, hi, lattice)), ParticleKind::Fluid, rho, volume);
         for (int d = 0; d < Dim; ++d) centre[d] = 0.5 * (lo[d] + hi[d]);
       } else {
-        builder.addWithVolume(outsideBodies(fillEllipsoid<Dim>(centre, vecOf<Dim>(b, "Semi-Axes"), lattice)),
+        builder.addWithVolume(solidFree(fillEllipsoid<Dim>(centre, vecOf<Dim>(b, "Semi-Axes"), lattice)),
                               ParticleKind::Fluid, rho, volume);
       }
       m.end = builder.size();
@@ -177,7 +181,7 @@ Simulation<Dim>::Simulation(const ParameterList& scene) : scene_(scene) {
   kernel_ = std::make_unique<Kernel<Dim>>(kernelTypeFromName(k.get<std::string>("Type")), h);
   search_ = std::make_unique<NeighbourSearch<Dim>>(domain_, kernel_->supportRadius());
   const Lattice lattice = sceneLattice(scene);
-  walls_ = wallBoxes<Dim>(scene);
+  walls_ = sceneWalls<Dim>(scene);
   std::vector<BodySpec<Dim>> specs = bodySpecs<Dim>(scene);
   ps_ = buildSceneParticles<Dim>(scene, lattice, specs);
   if (ps_.count(ParticleKind::Fluid) == 0) throw std::invalid_argument("the scene has no fluid particles");

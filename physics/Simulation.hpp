@@ -82,7 +82,7 @@ class Simulation {
   Vec<Dim> gravity_{};
   double time_ = 0.0, startTime_, endTime_, lastDt_ = 0.0, settlingDamping_;
   long long step_ = 0, maxSteps_;
-  std::vector<WallBox<Dim>> walls_;  // the Kind = Wall blocks
+  std::vector<Wall<Dim>> walls_;  // the Kind = Wall blocks
   RigidBodies<Dim> bodies_;
   VectorView<Dim> solidForce_;  // the fluid's force on each body particle this step
   bool passiveBodies_ = false;  // Rigid Bodies/Pressure Coupling = Passive Fluid

@@ -212,3 +212,5 @@ set(dir ${CMAKE_CURRENT_BINARY_DIR}/verify-floating-coarse)
 add_test(NAME verify:floating_cylinder-coarse
   COMMAND sh -c "$<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/floating_cylinder/scene.xml --output ${dir} --set 'Geometry/Particle Spacing=0.01' --set 'Time Stepping/Settling Time=1' --set 'Time Stepping/End Time=1' > ${dir}.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/floating_cylinder/compare.py ${dir} --plot ${dir}.png")
 set_tests_properties(verify:floating_cylinder-coarse PROPERTIES LABELS verification TIMEOUT 600)
+plunge_unit_test(test_walls unit SOURCES WallTest.cpp LIBS plunge_scene)
+target_compile_definitions(test_walls PRIVATE PLUNGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

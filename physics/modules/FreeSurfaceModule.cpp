@@ -55,11 +55,7 @@ void FreeSurfaceModule<Dim>::computeWallFluidSide(const StepContext<Dim>& ctx) {
       if (body) {
         fluidSide = shape->signedDistance(q) > 0.0;
       } else {
-        for (const auto& w : *ctx.walls) {
-          bool in = true;
-          for (int d = 0; d < Dim; ++d) in = in && q[d] > w.lo[d] && q[d] < w.hi[d];
-          fluidSide = fluidSide || in;
-        }
+        for (const auto& w : *ctx.walls) fluidSide = fluidSide || w.holds(q.data());
       }
       if (!fluidSide) return;
       wallSideW_[a] += vol * ctx.kernel.W(r);

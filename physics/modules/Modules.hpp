@@ -56,7 +56,7 @@ class FreeSurfaceModule : public Module<Dim> {
 
  private:
   // Wall particles: the kernel sums W and F over a full lattice on the fluid side of the walls
-  // (inside the wall boxes), computed once (walls do not move).
+  // (inside their containers), computed once (walls do not move).
   void computeWallFluidSide(const StepContext<Dim>& ctx);
 
   FreeSurfaceCondition<Dim> condition_;
@@ -120,7 +120,6 @@ class Walls : public Module<Dim> {
   void apply(StepContext<Dim>& ctx) override;
 
  private:
-  bool alongside(const WallBox<Dim>& box, const double* x) const;
   double dx_;
   bool noPenetration_;
 };

@@ -33,13 +33,10 @@ void Viscosity<Dim>::apply(StepContext<Dim>& ctx) {
   const auto& walls = *ctx.walls;
   const bool mirror = mirror_ && !walls.empty(), bodyMirror = bodyMirror_ && bodies;
   if (mirror) {
-    // Distance of every particle to the nearest walled face (wall particles: outside, > 0).
+    // Distance of every particle to the nearest wall surface.
     wallDistance_.assign(ps.size(), 1e300);
     for (std::size_t a = 0; a < ps.size(); ++a)
-      for (const auto& w : walls) {
-        const double d = w.faceDistance(&ps.x(a, 0));
-        wallDistance_[a] = std::min(wallDistance_[a], std::abs(d));
-      }
+      for (const auto& w : walls) wallDistance_[a] = std::min(wallDistance_[a], std::abs(w.fluidDistance(&ps.x(a, 0))));
   }
   if (bodyMirror) {
     // Distance of every particle to the surface of the nearest body; only read for the pairs of a
