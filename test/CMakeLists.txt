@@ -29,43 +29,43 @@ foreach(xml ${PLUNGE_XML_FILES})
 endforeach()
 # A deliberately wrong input must fail (proves the harness can fail), with the path in the message.
 add_test(NAME check:misspelt-parameter-fails
-  COMMAND plunge check ${CMAKE_CURRENT_SOURCE_DIR}/data/misspelt.xml)
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> check ${CMAKE_CURRENT_SOURCE_DIR}/data/misspelt.xml)
 set_tests_properties(check:misspelt-parameter-fails PROPERTIES LABELS params
-  PASS_REGULAR_EXPRESSION "unknown parameter 'Fluid/Densty'.*Did you mean 'Density'")
+  PASS_REGULAR_EXPRESSION "unknown parameter 'Fluid/Densty'.*Did you mean 'Density'.*exit status [1-9]")
 add_test(NAME check:bad-override-fails
-  COMMAND plunge check ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/scene.xml
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> check ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/scene.xml
           --set "Kernel/Smoothing Length Factor=9")
 set_tests_properties(check:bad-override-fails PROPERTIES LABELS params
-  PASS_REGULAR_EXPRESSION "Kernel/Smoothing Length Factor")
+  PASS_REGULAR_EXPRESSION "Kernel/Smoothing Length Factor.*exit status [1-9]")
 add_test(NAME check:extrapolated-walls-with-cg-fails
-  COMMAND plunge check ${PROJECT_SOURCE_DIR}/examples/dam_break/scene.xml --set "Pressure/Wall Pressure=Extrapolated")
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> check ${PROJECT_SOURCE_DIR}/examples/dam_break/scene.xml --set "Pressure/Wall Pressure=Extrapolated")
 set_tests_properties(check:extrapolated-walls-with-cg-fails PROPERTIES LABELS params
-  PASS_REGULAR_EXPRESSION "non-symmetric pressure matrix.*CG cannot solve")
+  PASS_REGULAR_EXPRESSION "non-symmetric pressure matrix.*CG cannot solve.*exit status [1-9]")
 add_test(NAME run:threads-option
-  COMMAND plunge run ${PROJECT_SOURCE_DIR}/examples/taylor_green/scene.xml --threads 1
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/taylor_green/scene.xml --threads 1
           --output ${CMAKE_CURRENT_BINARY_DIR}/run-threads --set "Time Stepping/Maximum Steps=2")
-set_tests_properties(run:threads-option PROPERTIES LABELS regression PASS_REGULAR_EXPRESSION "1 threads")
-add_test(NAME plunge:help COMMAND plunge --help)
-set_tests_properties(plunge:help PROPERTIES LABELS params PASS_REGULAR_EXPRESSION "Full Support Value")
+set_tests_properties(run:threads-option PROPERTIES LABELS regression PASS_REGULAR_EXPRESSION "1 threads.*exit status 0")
+add_test(NAME plunge:help COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> --help)
+set_tests_properties(plunge:help PROPERTIES LABELS params PASS_REGULAR_EXPRESSION "Full Support Value.*exit status 0")
 plunge_unit_test(test_simulation unit SOURCES SimulationTest.cpp LIBS plunge_scene plunge_snapshot)
 target_compile_definitions(test_simulation PRIVATE PLUNGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # End-to-end: every example runs a few steps through `plunge run` (--set shortens it).
 foreach(case hydrostatic_tank dam_break)
-  add_test(NAME "run:${case}" COMMAND plunge run ${PROJECT_SOURCE_DIR}/examples/${case}/scene.xml
+  add_test(NAME "run:${case}" COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/${case}/scene.xml
            --output ${CMAKE_CURRENT_BINARY_DIR}/run-${case} --set "Time Stepping/Maximum Steps=15")
-  set_tests_properties("run:${case}" PROPERTIES LABELS regression PASS_REGULAR_EXPRESSION "run finished: 15 steps")
+  set_tests_properties("run:${case}" PROPERTIES LABELS regression PASS_REGULAR_EXPRESSION "run finished: 15 steps.*exit status 0")
 endforeach()
 # The tank's row-sliding diagnostic reads the short run's output (a lattice still in rows).
 add_test(NAME diagnose:sliding-modes
-  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/sliding_modes.py
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/sliding_modes.py
           ${CMAKE_CURRENT_BINARY_DIR}/run-hydrostatic_tank)
 set_tests_properties(diagnose:sliding-modes PROPERTIES LABELS regression DEPENDS run:hydrostatic_tank
-  PASS_REGULAR_EXPRESSION "ideal lattice: lowest eigenvalues \\+0.235[^\n]*stable")
+  PASS_REGULAR_EXPRESSION "ideal lattice: lowest eigenvalues \\+0.235[^\n]*stable.*exit status 0")
 add_test(NAME check:include-override
-  COMMAND plunge check ${PROJECT_SOURCE_DIR}/examples/dam_break/scene.xml --set "Linear Solver/Include=cg-muelu.xml")
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> check ${PROJECT_SOURCE_DIR}/examples/dam_break/scene.xml --set "Linear Solver/Include=cg-muelu.xml")
 set_tests_properties(check:include-override PROPERTIES LABELS params
-  PASS_REGULAR_EXPRESSION "Preconditioner Package = MueLu")
+  PASS_REGULAR_EXPRESSION "Preconditioner Package = MueLu.*exit status 0")
 
 # Verification cases run in full with their comparison script (targets in each compare.py).
 foreach(case elliptical_drop taylor_green poiseuille greenhow_lin)
@@ -105,13 +105,13 @@ endforeach()
 set_tests_properties(verify:small-tank-square PROPERTIES
   PASS_REGULAR_EXPRESSION "FAIL  max speed over the run")
 add_test(NAME check:hexagonal-lattice-3d-fails
-  COMMAND plunge check ${CMAKE_CURRENT_SOURCE_DIR}/data/tank3d.xml --set "Geometry/Lattice=Hexagonal")
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> check ${CMAKE_CURRENT_SOURCE_DIR}/data/tank3d.xml --set "Geometry/Lattice=Hexagonal")
 set_tests_properties(check:hexagonal-lattice-3d-fails PROPERTIES LABELS params
-  PASS_REGULAR_EXPRESSION "Hexagonal is implemented in 2D only")
+  PASS_REGULAR_EXPRESSION "Hexagonal is implemented in 2D only.*exit status [1-9]")
 add_test(NAME check:hexagonal-lattice-periodic-fails
-  COMMAND plunge check ${PROJECT_SOURCE_DIR}/examples/taylor_green/scene.xml --set "Geometry/Lattice=Hexagonal")
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> check ${PROJECT_SOURCE_DIR}/examples/taylor_green/scene.xml --set "Geometry/Lattice=Hexagonal")
 set_tests_properties(check:hexagonal-lattice-periodic-fails PROPERTIES LABELS params
-  PASS_REGULAR_EXPRESSION "Hexagonal with 'Domain/Periodic' axes is not supported")
+  PASS_REGULAR_EXPRESSION "Hexagonal with 'Domain/Periodic' axes is not supported.*exit status [1-9]")
 
 # Checkpoint/restart: exact round trip, restart equality, refused checkpoints (GoogleTest) ...
 plunge_unit_test(test_checkpoint unit SOURCES CheckpointTest.cpp LIBS plunge_run)
@@ -120,16 +120,16 @@ target_compile_definitions(test_checkpoint PRIVATE PLUNGE_SOURCE_DIR="${PROJECT_
 set(PLUNGE_RESTART_SCENE ${PROJECT_SOURCE_DIR}/examples/dam_break/scene.xml)
 set(PLUNGE_RESTART_DIR ${CMAKE_CURRENT_BINARY_DIR}/run-dam_break-restart)
 add_test(NAME run:dam_break-checkpoint
-  COMMAND plunge run ${PLUNGE_RESTART_SCENE} --output ${PLUNGE_RESTART_DIR} --set "Geometry/Particle Spacing=0.0073"
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> run ${PLUNGE_RESTART_SCENE} --output ${PLUNGE_RESTART_DIR} --set "Geometry/Particle Spacing=0.0073"
           --set "Output/Checkpoint Every Steps=10" --set "Time Stepping/Maximum Steps=20")
 set_tests_properties(run:dam_break-checkpoint PROPERTIES LABELS regression FIXTURES_SETUP dam_break_checkpoint
-  PASS_REGULAR_EXPRESSION "run finished: 20 steps")
+  PASS_REGULAR_EXPRESSION "run finished: 20 steps.*exit status 0")
 add_test(NAME run:dam_break-restart
-  COMMAND plunge run ${PLUNGE_RESTART_SCENE} --output ${PLUNGE_RESTART_DIR}
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> run ${PLUNGE_RESTART_SCENE} --output ${PLUNGE_RESTART_DIR}
           --restart ${PLUNGE_RESTART_DIR}/checkpoint.h5 --set "Geometry/Particle Spacing=0.0073"
           --set "Time Stepping/Maximum Steps=30")
 set_tests_properties(run:dam_break-restart PROPERTIES LABELS regression FIXTURES_REQUIRED dam_break_checkpoint
-  PASS_REGULAR_EXPRESSION "restart: [^\n]*checkpoint.h5 at step 20.*run finished: 10 steps")
+  PASS_REGULAR_EXPRESSION "restart: [^\n]*checkpoint.h5 at step 20.*run finished: 10 steps.*exit status 0")
 # ... and SIGINT/SIGTERM: a clean stop with a checkpoint and status 130/143, then a restart from it.
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/signal-restart.sh [=[
 # usage: signal-restart.sh PLUNGE SCENE OUTDIR SIGNAL STATUS
@@ -182,13 +182,13 @@ else()
 endif()
 plunge_unit_test(test_pressure_system unit SOURCES PressureSystemTest.cpp LIBS plunge_physics)
 add_test(NAME check:geometry-error-fails
-  COMMAND plunge check ${PROJECT_SOURCE_DIR}/examples/dam_break/scene.xml --set "Geometry/Particle Spacing=0.0025")
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> check ${PROJECT_SOURCE_DIR}/examples/dam_break/scene.xml --set "Geometry/Particle Spacing=0.0025")
 set_tests_properties(check:geometry-error-fails PROPERTIES LABELS params
-  PASS_REGULAR_EXPRESSION "Geometry/Blocks/Column: box edge along x is 0.146 long")
+  PASS_REGULAR_EXPRESSION "Geometry/Blocks/Column: box edge along x is 0.146 long.*exit status [1-9]")
 # The 3D step end to end: a small tank under gravity for 0.1 s (100 steps).
 add_test(NAME run:tank3d
-  COMMAND plunge run ${CMAKE_CURRENT_SOURCE_DIR}/data/tank3d.xml --output ${CMAKE_CURRENT_BINARY_DIR}/run-tank3d)
-set_tests_properties(run:tank3d PROPERTIES LABELS regression PASS_REGULAR_EXPRESSION "\\(3D\\), 4108 particles.*run finished: 100 steps")
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> run ${CMAKE_CURRENT_SOURCE_DIR}/data/tank3d.xml --output ${CMAKE_CURRENT_BINARY_DIR}/run-tank3d)
+set_tests_properties(run:tank3d PROPERTIES LABELS regression PASS_REGULAR_EXPRESSION "\\(3D\\), 4108 particles.*run finished: 100 steps.*exit status 0")
 
 # Rigid bodies: shapes and layouts, free flight, momentum exchange, set-up checks (GoogleTest).
 plunge_unit_test(test_bodies unit SOURCES BodyTest.cpp LIBS plunge_scene)
