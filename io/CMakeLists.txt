@@ -16,7 +16,7 @@ target_include_directories(plunge_snapshot SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(plunge_snapshot PUBLIC ${HDF5_C_LIBRARIES} MPI::MPI_C)
 
 # The command-line program.
-add_library(plunge_run Run.cpp)
+add_library(plunge_run Run.cpp CavityLog.cpp)
 target_link_libraries(plunge_run PUBLIC plunge_scene plunge_snapshot)
 add_executable(plunge main.cpp)
 target_link_libraries(plunge PRIVATE plunge_run)

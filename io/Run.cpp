@@ -1,5 +1,6 @@
 #include "io/Run.hpp"
 
+#include "io/CavityLog.hpp"
 #include "io/Checkpoint.hpp"
 #include "io/Snapshot.hpp"
 #include "physics/Simulation.hpp"
@@ -290,6 +291,13 @@ int run(const SceneInput& scene, const RunOptions& options) {
     bodiesCsv << std::setprecision(10);
     if (!restart) writeBodyRows(bodiesCsv, sim);  // step 0: the bodies as the scene places them
   }
+  const CavityLog<Dim> cavity(p, sim);
+  std::ofstream cavityCsv;
+  if (cavity.due(0)) {
+    cavityCsv = openStepCsv(dir / "cavity.csv", CavityLog<Dim>::header(), restart, sim.stepCount());
+    cavityCsv << std::setprecision(10);
+    if (!restart) cavity.writeRow(cavityCsv, sim);
+  }
   const double snapInterval = out.get<double>("Snapshot Interval");
   const int snapEvery = out.get<int>("Snapshot Every Steps");
   // Snapshot times are interval, 2 interval, ... summed from t = 0 as the run proceeds, so a restart
@@ -312,6 +320,7 @@ int run(const SceneInput& scene, const RunOptions& options) {
     if (checkpointStep == sim.stepCount()) return;
     csv.flush();  // diagnostics.csv (and bodies.csv) reach at least as far as the checkpoint
     if (bodiesCsv.is_open()) bodiesCsv.flush();
+    if (cavityCsv.is_open()) cavityCsv.flush();
     writeCheckpoint(checkpointPath.string(), sim, p);
     checkpointStep = sim.stepCount();
   };
@@ -334,6 +343,7 @@ int run(const SceneInput& scene, const RunOptions& options) {
           << d.timings.other << ',' << d.bodyKE << ',' << d.bodyPE << ',' << d.fluidKE + d.fluidPE + d.bodyKE + d.bodyPE
           << '\n';
       if (bodiesCsv.is_open()) writeBodyRows(bodiesCsv, sim);
+      if (cavityCsv.is_open() && cavity.due(sim.stepCount())) cavity.writeRow(cavityCsv, sim);
       total.neighbours += d.timings.neighbours;
       total.assembly += d.timings.assembly;
       total.precond += d.timings.precond;

@@ -110,6 +110,12 @@ RCP<const ParameterList> blockValidParameters(int dim) {
            "Body, Layout = Conforming: number of surface-following layers (0: as many as the kernel support "
            "reaches, plus one)",
            intRange(0, 100));
+    b->set("Equivalent Entry Speed", 0.0,
+           "Body: when > 0, the Initial Velocity's magnitude is set so that the body's kinetic energy, "
+           "translation + rotation (its particles' mass and inertia), equals 1/2 M U^2 of this speed U "
+           "without spin: a spinning body enters with the energy of the non-spinning one [m/s] (0: Initial "
+           "Velocity as given)",
+           atLeast(0.0));
     b->set("Viscosity Factor", 1.0,
            "Body: its particles' viscosity in the viscous term, as a multiple of the fluid's (the paper gives "
            "body particles a high viscosity so that a spinning body drags the water)",
@@ -341,6 +347,19 @@ RCP<const ParameterList> sceneValidParameters() {
     out.set("Checkpoint File", "checkpoint.h5",
             "Checkpoint file, relative to the output folder; each replaces the previous one atomically "
             "(continue with plunge run SCENE --restart FILE)");
+    ParameterList& cav = out.sublist("Cavity", false,
+                                     "cavity.csv: the air cavity a body opens below the free surface (core/Cavity.hpp)");
+    cav.set("Every Steps", 0, "Measure the cavity every N steps and at step 0 (0: not at all)", intRange(0, 2000000000));
+    cav.set("Surface Level", 0.0, "Vertical coordinate of the undisturbed free surface [m]");
+    cav.set("Lower Corner", Array<double>(), "Analysis window, normally the tank's inside [m] (empty: the Domain)");
+    cav.set("Upper Corner", Array<double>(), "Analysis window's upper corner [m] (empty: the Domain); air reaching "
+                                             "its top face is the atmosphere");
+    cav.set("Cell Size", 0.5, "Cell size of the analysis grid, in particle spacings", atLeast(0.05));
+    cav.set("Wet Radius", 1.0,
+            "A cell is wet (or solid) when a fluid (or wall/body) particle is within this many particle spacings "
+            "of its centre; about 1 closes the gaps between neighbours",
+            atLeast(0.1));
+    cav.set("Body", 0, "Index of the body (block order) whose cavity is measured", intRange(0, 1000000));
 
     s->set("Linear Solver", *linearSolverValidParameters(),
            "Belos solver + Ifpack2/MueLu preconditioner of the PPE; include a preset from parameter-lists/");

@@ -99,6 +99,7 @@ std::vector<BodySpec<Dim>> bodySpecs(const ParameterList& scene) {
       s.layout = bodyLayoutFromName(b.get<std::string>("Layout"));
       s.conformingLayers = b.get<int>("Conforming Layers");
       s.velocity = to3<Dim>(vecOf<Dim>(b, "Initial Velocity"));
+      s.equivalentSpeed = b.get<double>("Equivalent Entry Speed");
       const auto& w = b.get<Array<double>>("Initial Angular Velocity");
       s.angularVelocity = Dim == 2 ? Vec3{0, 0, w[0]} : Vec3{w[0], w[1], w[2]};
       // The first probe: the lowest surface point (along gravity, or -y without it) at the start.
@@ -189,6 +190,9 @@ std::string describe(const RigidBody<Dim>& b) {
     s << ", I_" << "xyz"[i] << "xyz"[i] << " " << b.inertia[i][i] << " (shape " << exact << ", " << std::showpos
       << 100.0 * (b.inertia[i][i] / exact - 1.0) << std::noshowpos << " %)";
   }
+  if (b.spec.equivalentSpeed > 0.0)
+    s << "; entry speed " << std::sqrt(dot<3>(b.spec.velocity, b.spec.velocity)) << " m/s (kinetic energy of "
+      << b.spec.equivalentSpeed << " m/s without spin)";
   return s.str();
 }
 
@@ -242,6 +246,19 @@ RigidBodies<Dim>::RigidBodies(std::vector<BodySpec<Dim>> specs, const ParticleSe
     for (int d = 0; d < Dim; ++d) c[d] = com[d] - b.spec.centre[d];
     b.shapeFromCom = Rt * c;
     b.probePressure.assign(b.spec.probes.size(), 0.0);
+    if (b.spec.equivalentSpeed > 0.0) {
+      // 1/2 M V^2 + 1/2 w.I w = 1/2 M U^2, V along the Initial Velocity.
+      const double energy = 0.5 * b.mass * b.spec.equivalentSpeed * b.spec.equivalentSpeed;
+      const double spin = b.rotationalEnergy(), speed = std::sqrt(dot<3>(b.spec.velocity, b.spec.velocity));
+      if (spin >= energy || speed == 0.0)
+        throw std::invalid_argument("Geometry/Blocks/" + b.spec.name + ": Equivalent Entry Speed " +
+                                    std::to_string(b.spec.equivalentSpeed) + " m/s: " +
+                                    (speed == 0.0 ? "the Initial Velocity gives no direction"
+                                                  : "the spin alone has more kinetic energy"));
+      const double scale = std::sqrt(2.0 * (energy - spin) / b.mass) / speed;
+      for (int d = 0; d < 3; ++d) b.spec.velocity[d] *= scale;
+      b.V = b.spec.velocity;
+    }
     bodies_.push_back(std::move(b));
   }
 }

@@ -50,6 +50,7 @@ struct BodySpec {
   bool settlesWithPool = false;  // Settling = Free: it moves (damped) while the scene settles
   std::array<bool, 6> fixed{};  // velocity components held: x y z, rotation about x y z
   Vec3 velocity{}, angularVelocity{};
+  double equivalentSpeed = 0.0;  // > 0: |velocity| set from the kinetic energy 1/2 M U^2 (RigidBodies)
   std::vector<Vec<Dim>> probes;  // body frame, about the shape's centre; the first is the lowest point
 
   // Signed distance of a world point to the body's surface where the scene places it (< 0 inside).

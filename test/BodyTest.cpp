@@ -194,6 +194,32 @@ TEST(RigidBody, SetUpRefusesBodiesThatDoNotFit) {
   }
 }
 
+// Equivalent Entry Speed: a body spinning at 40 rad/s enters with the kinetic energy of the
+// non-spinning one at U = 2.955 m/s, translation + rotation from its own particles' mass and inertia
+// (the paper's spin cases), along the Initial Velocity's direction; a spin with more energy than
+// that is refused.
+TEST(RigidBody, EquivalentEntrySpeedGivesTheNonSpinningBodysEnergy) {
+  const double U = 2.955;
+  const auto scene = loadScene(example("greenhow_lin"), {"Geometry/Blocks/Cylinder/Initial Angular Velocity={40}",
+                                                         "Geometry/Blocks/Cylinder/Equivalent Entry Speed=2.955"});
+  Simulation<2> sim(*scene.params);
+  const auto& b = sim.bodies()[0];
+  const double energy = b.translationalEnergy() + b.rotationalEnergy();
+  EXPECT_NEAR(energy, 0.5 * b.mass * U * U, 1e-12 * energy);
+  EXPECT_EQ(b.V[0], 0.0);
+  EXPECT_LT(b.V[1], 0.0);
+  EXPECT_GT(b.V[1], -U);
+  EXPECT_DOUBLE_EQ(b.Omega[2], 40.0);
+  const auto tooFast = loadScene(example("greenhow_lin"), {"Geometry/Blocks/Cylinder/Initial Angular Velocity={40}",
+                                                           "Geometry/Blocks/Cylinder/Equivalent Entry Speed=1.0"});
+  try {
+    Simulation<2> refused(*tooFast.params);
+    ADD_FAILURE() << "accepted a spin with more energy than the equivalent speed gives";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("Geometry/Blocks/Cylinder: Equivalent Entry Speed"), std::string::npos) << e.what();
+  }
+}
+
 // Fixed Degrees Of Freedom hold those velocity components at their initial value while the others
 // respond to the fluid: "x rotation" in the periodic box leaves only the vertical motion free.
 TEST(RigidBody, FixedDegreesOfFreedomKeepTheirInitialVelocity) {

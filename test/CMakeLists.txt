@@ -22,6 +22,15 @@ plunge_unit_test(test_snapshot unit SOURCES SnapshotTest.cpp LIBS plunge_snapsho
 # Every XML file a user is given must validate: `plunge check` on examples/ and parameter-lists/.
 file(GLOB_RECURSE PLUNGE_XML_FILES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/examples/*.xml ${PROJECT_SOURCE_DIR}/parameter-lists/*.xml)
+# Study files (*.study.xml, scripts/study.py) list scenes: each must read and name scenes that exist.
+set(PLUNGE_STUDY_FILES ${PLUNGE_XML_FILES})
+list(FILTER PLUNGE_STUDY_FILES INCLUDE REGEX "\\.study\\.xml$")
+list(FILTER PLUNGE_XML_FILES EXCLUDE REGEX "\\.study\\.xml$")
+foreach(xml ${PLUNGE_STUDY_FILES})
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${xml})
+  add_test(NAME "study:${rel}" COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/study.py ${xml} --list)
+  set_tests_properties("study:${rel}" PROPERTIES LABELS params)
+endforeach()
 foreach(xml ${PLUNGE_XML_FILES})
   file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${xml})
   add_test(NAME "check:${rel}" COMMAND plunge check ${xml})
@@ -214,3 +223,11 @@ add_test(NAME verify:floating_cylinder-coarse
 set_tests_properties(verify:floating_cylinder-coarse PROPERTIES LABELS verification TIMEOUT 600)
 plunge_unit_test(test_walls unit SOURCES WallTest.cpp LIBS plunge_scene)
 target_compile_definitions(test_walls PRIVATE PLUNGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+plunge_unit_test(test_cavity unit SOURCES CavityTest.cpp)
+# The study driver end to end (scripts/study.py): a coarse circle entry and a case that must fail;
+# the second invocation must skip both; the cavity analysis must obey incompressibility.
+set(PLUNGE_ENTRY_STUDY ${CMAKE_CURRENT_BINARY_DIR}/entry_study)
+add_test(NAME verify:cylinder_entry-study
+  COMMAND sh -c "rm -rf $0 && /usr/bin/python3 $1/scripts/study.py $1/test/data/entry.study.xml --output $0 --plunge $2 > $0.first.log 2>&1; /usr/bin/python3 $1/scripts/study.py $1/test/data/entry.study.xml --output $0 --plunge $2 > $0.second.log 2>&1; /usr/bin/python3 $1/test/entry_study_check.py $0 $0.second.log"
+          ${PLUNGE_ENTRY_STUDY} ${PROJECT_SOURCE_DIR} $<TARGET_FILE:plunge>)
+set_tests_properties(verify:cylinder_entry-study PROPERTIES LABELS verification TIMEOUT 600)

@@ -1,0 +1,161 @@
+#include "core/Cavity.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+
+namespace plunge {
+
+namespace {
+enum Cell : std::uint8_t { Air = 0, Wet = 1, Wall = 2, Body = 3 };
+}
+
+template <int Dim>
+CavityMeasure<Dim> measureCavity(const ParticleSet<Dim>& ps, const CavitySettings<Dim>& s, const Vec<Dim>& bodyCentre,
+                                 double bodyRadius) {
+  if (!(s.cell > 0.0) || !(s.wetRadius > 0.0)) throw std::invalid_argument("cavity: cell size and wet radius must be positive");
+  constexpr int V = Dim - 1;  // the vertical axis
+  std::array<long, Dim> n{}, stride{};
+  long total = 1;
+  for (int d = 0; d < Dim; ++d) {
+    if (!(s.hi[d] > s.lo[d])) throw std::invalid_argument("cavity: the window's upper corner must exceed its lower one");
+    n[d] = static_cast<long>(std::ceil((s.hi[d] - s.lo[d]) / s.cell));
+    stride[d] = total;
+    total *= n[d];
+  }
+  auto centreOf = [&](long cell, int d) {
+    return s.lo[d] + ((cell / stride[d]) % n[d] + 0.5) * s.cell;
+  };
+  std::vector<std::uint8_t> grid(total, Air);
+  CavityMeasure<Dim> m;
+  const double r2 = s.wetRadius * s.wetRadius;
+  // The fraction of a particle's cell (edge V^(1/Dim)) above the surface.
+  auto above = [&](std::size_t a) {
+    const double edge = std::pow(ps.volume(a), 1.0 / Dim);
+    return std::clamp((ps.x(a, V) - s.surfaceLevel) / edge + 0.5, 0.0, 1.0);
+  };
+  // Stamp every particle's wet-radius ball (bodies last, so a body cell stays a body cell).
+  for (int pass = 0; pass < 2; ++pass)
+    for (std::size_t a = 0; a < ps.size(); ++a) {
+      const ParticleKind kind = ps.kindOf(a);
+      if ((kind == ParticleKind::Body) != (pass == 1)) continue;
+      const std::uint8_t value = kind == ParticleKind::Fluid ? Wet : kind == ParticleKind::Wall ? Wall : Body;
+      bool inside = true;
+      for (int d = 0; d < Dim; ++d) inside = inside && ps.x(a, d) >= s.lo[d] && ps.x(a, d) <= s.hi[d];
+      if (inside && kind == ParticleKind::Body && ps.body(a) == s.body) m.bodyBelow += ps.volume(a) * (1.0 - above(a));
+      if (kind == ParticleKind::Fluid) {
+        if (inside) {
+          m.raisedVolume += ps.volume(a) * above(a);
+          m.splash = std::max(m.splash, ps.x(a, V) - s.surfaceLevel);
+          double h2 = 0.0;
+          for (int d = 0; d < V; ++d) h2 += std::pow(ps.x(a, d) - bodyCentre[d], 2);
+          if (h2 < bodyRadius * bodyRadius) m.jet = std::max(m.jet, ps.x(a, V) - s.surfaceLevel);
+        }
+      }
+      std::array<long, Dim> first, last;
+      bool any = true;
+      for (int d = 0; d < Dim; ++d) {
+        first[d] = std::max(0L, static_cast<long>(std::floor((ps.x(a, d) - s.wetRadius - s.lo[d]) / s.cell)));
+        last[d] = std::min(n[d] - 1, static_cast<long>(std::floor((ps.x(a, d) + s.wetRadius - s.lo[d]) / s.cell)));
+        any = any && first[d] <= last[d];
+      }
+      if (!any) continue;
+      std::array<long, Dim> i = first;
+      while (true) {
+        long cell = 0;
+        double d2 = 0.0;
+        for (int d = 0; d < Dim; ++d) {
+          cell += i[d] * stride[d];
+          d2 += std::pow(s.lo[d] + (i[d] + 0.5) * s.cell - ps.x(a, d), 2);
+        }
+        if (d2 <= r2 && (value == Body || grid[cell] == Air)) grid[cell] = value;
+        int d = 0;
+        for (; d < Dim; ++d) {  // the next cell of the box first..last
+          if (++i[d] <= last[d]) break;
+          i[d] = first[d];
+        }
+        if (d == Dim) break;
+      }
+    }
+  // Connected components of the air cells (face neighbours), breadth first.
+  std::vector<int> label(total, -1);
+  std::vector<long> queue;
+  const double cellVolume = std::pow(s.cell, Dim);
+  // What each boundary face adds: (wet radius - spacing / 2) x the face's area.
+  const double faceVolume = s.spacing > 0 ? (s.wetRadius - 0.5 * s.spacing) * std::pow(s.cell, Dim - 1) : 0.0;
+  long bestAttached = 0;
+  std::vector<long> widthLo(n[V], -1), widthHi(n[V], -1);
+  for (long start = 0; start < total; ++start) {
+    if (grid[start] != Air || label[start] >= 0) continue;
+    const int id = static_cast<int>(start);
+    queue.assign(1, start);
+    label[start] = id;
+    bool atmosphere = false, touchesBody = false;
+    long count = 0, top = start, faces = 0, facesBelow = 0;  // faces towards wet or solid cells
+    std::vector<long> cells;
+    for (std::size_t q = 0; q < queue.size(); ++q) {
+      const long c = queue[q];
+      cells.push_back(c);
+      ++count;
+      const long iv = (c / stride[V]) % n[V];
+      if (iv == n[V] - 1) atmosphere = true;
+      if (iv > (top / stride[V]) % n[V]) top = c;
+      for (int d = 0; d < Dim; ++d) {
+        const long id_ = (c / stride[d]) % n[d];
+        for (int side = -1; side <= 1; side += 2) {
+          if ((side < 0 && id_ == 0) || (side > 0 && id_ == n[d] - 1)) continue;
+          const long nb = c + side * stride[d];
+          if (grid[nb] == Body) touchesBody = true;
+          if (grid[nb] != Air) {
+            ++faces;
+            if (centreOf(c, V) < s.surfaceLevel) ++facesBelow;
+          }
+          if (grid[nb] != Air || label[nb] >= 0) continue;
+          label[nb] = id;
+          queue.push_back(nb);
+        }
+      }
+    }
+    if (atmosphere) {
+      m.openVolume += facesBelow * faceVolume;
+      for (const long c : cells) {
+        if (centreOf(c, V) >= s.surfaceLevel) continue;
+        m.openVolume += cellVolume;
+        const long iv = (c / stride[V]) % n[V], ix = (c / stride[0]) % n[0];
+        widthLo[iv] = widthLo[iv] < 0 ? ix : std::min(widthLo[iv], ix);
+        widthHi[iv] = std::max(widthHi[iv], ix);
+        m.bottom = std::max(m.bottom, s.surfaceLevel - centreOf(c, V));
+        if (!m.connected && touchesBody) {
+          for (int d = 0; d < Dim && !m.connected; ++d)
+            for (int side = -1; side <= 1; side += 2) {
+              const long id_ = (c / stride[d]) % n[d];
+              if ((side < 0 && id_ == 0) || (side > 0 && id_ == n[d] - 1)) continue;
+              if (grid[c + side * stride[d]] == Body) m.connected = true;
+            }
+        }
+      }
+      continue;
+    }
+    if (count < s.minBubbleCells) continue;
+    ++m.bubbles;
+    m.closedVolume += count * cellVolume + faces * faceVolume;
+    if (!touchesBody) continue;
+    m.attachedVolume += count * cellVolume + faces * faceVolume;
+    if (count > bestAttached) {
+      bestAttached = count;
+      for (int d = 0; d < Dim; ++d) m.sealPoint[d] = centreOf(top, d);
+    }
+  }
+  // The same boundary shift for the cavity's width (two boundaries) and bottom (one).
+  const double shift = s.spacing > 0 ? s.wetRadius - 0.5 * s.spacing : 0.0;
+  for (long iv = 0; iv < n[V]; ++iv)
+    if (widthLo[iv] >= 0) m.width = std::max(m.width, (widthHi[iv] - widthLo[iv] + 1) * s.cell + 2 * shift);
+  if (m.openVolume > 0) m.bottom += 0.5 * s.cell + shift;  // from the lowest cell's centre to its boundary
+  return m;
+}
+
+template CavityMeasure<2> measureCavity<2>(const ParticleSet<2>&, const CavitySettings<2>&, const Vec<2>&, double);
+template CavityMeasure<3> measureCavity<3>(const ParticleSet<3>&, const CavitySettings<3>&, const Vec<3>&, double);
+
+}  // namespace plunge

@@ -1,0 +1,74 @@
+<!-- The base scene of the paper's water-entry study (Nair & Tomar 2016, section 4): a cylinder of
+     D = 1 in (0.0254 m) enters still water at V0 = 2.30 m/s at first contact (Fr = V0 / sqrt(gD) =
+     4.6), no constraint on any degree of freedom. The undisturbed surface is y = 0, the cylinder
+     starts touching it. Every case (circle.xml, ar*.xml, spin*.xml, rho*.xml) includes this file and
+     changes only what the case is about; paper.study.xml lists them for scripts/study.py.
+     Tank 8 D x 8 D (large enough up to the end time: tank_wide.xml is 12 D x 10 D, README).
+     D / dx = 40 (dx = 0.635 mm): about 103 000 particles. -->
+<ParameterList name="Scene">
+  <Parameter name="Name" type="string" value="cylinder_entry"/>
+  <ParameterList name="Domain">
+    <Parameter name="Dimension" type="int" value="2"/>
+    <!-- Room above and beside the tank for the splash (a particle that leaves the domain stops the run). -->
+    <Parameter name="Lower Corner" type="Array(double)" value="{-0.2, -0.23}"/>
+    <Parameter name="Upper Corner" type="Array(double)" value="{0.2, 0.6}"/>
+  </ParameterList>
+  <ParameterList name="Fluid">
+    <Parameter name="Density" type="double" value="1000.0"/>
+    <Parameter name="Viscosity" type="double" value="1.0e-3"/>
+    <Parameter name="Gravity" type="Array(double)" value="{0.0, -9.81}"/>
+  </ParameterList>
+  <ParameterList name="Geometry">
+    <Parameter name="Particle Spacing" type="double" value="0.000635"/>
+    <ParameterList name="Blocks">
+      <ParameterList name="Water">
+        <Parameter name="Kind" type="string" value="Fluid"/>
+        <Parameter name="Lower Corner" type="Array(double)" value="{-0.1016, -0.2032}"/>
+        <Parameter name="Upper Corner" type="Array(double)" value="{0.1016, 0.0}"/>
+      </ParameterList>
+      <ParameterList name="Tank">
+        <Parameter name="Kind" type="string" value="Wall"/>
+        <!-- Side walls 12 D (0.3048 m) above the water: the splash falls back inside. -->
+        <Parameter name="Lower Corner" type="Array(double)" value="{-0.1016, -0.2032}"/>
+        <Parameter name="Upper Corner" type="Array(double)" value="{0.1016, 0.3048}"/>
+        <Parameter name="Layers" type="int" value="3"/>
+        <Parameter name="Walled Faces" type="string" value="left right bottom"/>
+      </ParameterList>
+      <ParameterList name="Cylinder">
+        <Parameter name="Kind" type="string" value="Body"/>
+        <Parameter name="Shape" type="string" value="Ellipsoid"/>
+        <Parameter name="Centre" type="Array(double)" value="{0.0, 0.0127}"/>
+        <Parameter name="Semi-Axes" type="Array(double)" value="{0.0127, 0.0127}"/>
+        <Parameter name="Density" type="double" value="1000.0"/>
+        <Parameter name="Initial Velocity" type="Array(double)" value="{0.0, -2.30}"/>
+        <Parameter name="Layout" type="string" value="Conforming"/>
+        <!-- The paper's body particles: a high viscosity, so the surface drags the water (no slip). -->
+        <Parameter name="Viscosity Factor" type="double" value="100.0"/>
+      </ParameterList>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Physics">
+    <Parameter name="Modules" type="string" value="Body Force, Viscosity, Free Surface, Pressure Projection, Walls, Shifting"/>
+  </ParameterList>
+  <ParameterList name="Time Stepping">
+    <!-- The circle seals near 0.1 s; the post-seal jet follows. -->
+    <Parameter name="End Time" type="double" value="0.15"/>
+    <Parameter name="Mode" type="string" value="Adaptive"/>
+    <Parameter name="CFL Factor" type="double" value="0.2"/>
+    <Parameter name="Maximum Time Step" type="double" value="1.0e-4"/>
+  </ParameterList>
+  <ParameterList name="Linear Solver">
+    <Parameter name="Include" type="string" value="cg-muelu.xml"/>
+  </ParameterList>
+  <ParameterList name="Output">
+    <Parameter name="Directory" type="string" value="output/cylinder_entry"/>
+    <Parameter name="Snapshot Interval" type="double" value="0.005"/>
+    <!-- cavity.csv every 5 steps over the tank's inside (core/Cavity.hpp); the surface is y = 0. -->
+    <ParameterList name="Cavity">
+      <Parameter name="Every Steps" type="int" value="5"/>
+      <Parameter name="Surface Level" type="double" value="0.0"/>
+      <Parameter name="Lower Corner" type="Array(double)" value="{-0.1016, -0.2032}"/>
+      <Parameter name="Upper Corner" type="Array(double)" value="{0.1016, 0.3048}"/>
+    </ParameterList>
+  </ParameterList>
+</ParameterList>

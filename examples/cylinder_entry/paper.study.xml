@@ -1,0 +1,19 @@
+<!-- The paper's water-entry study (Nair & Tomar 2016, section 4): every case at the default
+     resolution D / dx = 40.   /usr/bin/python3 scripts/study.py examples/cylinder_entry/paper.study.xml
+     (about 5.5 h of CPU on this machine, 2 cases at a time). A quicker pass at D / dx = 20:
+     add  set "Geometry/Particle Spacing=0.00127"  and  output output/cylinder_entry/study_D20. -->
+<ParameterList name="Study">
+  <Parameter name="Output" type="string" value="output/cylinder_entry/study"/>
+  <ParameterList name="Cases">
+    <ParameterList name="circle"><Parameter name="Scene" type="string" value="circle.xml"/></ParameterList>
+    <ParameterList name="ar0.5"><Parameter name="Scene" type="string" value="ar05.xml"/></ParameterList>
+    <ParameterList name="ar0.8"><Parameter name="Scene" type="string" value="ar08.xml"/></ParameterList>
+    <ParameterList name="ar1.2"><Parameter name="Scene" type="string" value="ar12.xml"/></ParameterList>
+    <ParameterList name="ar1.5"><Parameter name="Scene" type="string" value="ar15.xml"/></ParameterList>
+    <ParameterList name="spin157"><Parameter name="Scene" type="string" value="spin157.xml"/></ParameterList>
+    <ParameterList name="spin200"><Parameter name="Scene" type="string" value="spin200.xml"/></ParameterList>
+    <ParameterList name="rho500"><Parameter name="Scene" type="string" value="rho500.xml"/></ParameterList>
+    <ParameterList name="rho2000"><Parameter name="Scene" type="string" value="rho2000.xml"/></ParameterList>
+    <ParameterList name="rho4000"><Parameter name="Scene" type="string" value="rho4000.xml"/></ParameterList>
+  </ParameterList>
+</ParameterList>

@@ -1,0 +1,385 @@
+#!/usr/bin/python3
+"""Run a study: a set of plunge cases from one study file, then compare them.
+
+    study.py STUDY.xml [--output DIR] [--jobs N] [--set PATH=VALUE]... [--only NAME,...]
+                       [--threads N] [--force] [--analyse-only] [--list] [--plunge BINARY]
+
+The study file (NAME.study.xml) is a Teuchos XML ParameterList (examples/cylinder_entry/paper.study.xml):
+    Output             folder of the study (relative to the current directory; --output wins)
+    Sets               sublist of "PATH=VALUE" strings applied to every case (--set adds more)
+    Cases/NAME         Scene (relative to the study file) and an optional Sets sublist
+    Sweeps/NAME        Scene, Parameter (a scene path), Values (space separated) and optional
+                       Labels: one case NAME_LABEL per value
+Every case runs `plunge run SCENE --output DIR/cases/NAME --set ...` with OMP_NUM_THREADS set so
+that the jobs share the machine's cores (the pressure solve is serial: N one-thread cases at once
+use N cores best). A case that finished is skipped when the study runs again (its command is kept
+in cases/NAME/study_case.json); an interrupted one continues from its last checkpoint (every case
+writes one every 200 steps). A case that fails is reported in the summary with its message while the
+others go on. Progress: one line per running case every 20 s (simulated time, %, ETA).
+
+Writes into DIR: summary.csv (one row per case, scripts/water_entry.py's measurements: peak probe
+pressure and its time, penetration and velocity at fixed times, seal time/depth/type, energy
+transferred at the seal, run time), figures/QUANTITY.png (one curve per case), figures/energy_NAME.png
+(energies with the entry's phases marked) and figures/strip_NAME.png (particles at the phases).
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import threading
+import time
+import xml.etree.ElementTree as ET
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import validation_common as vc  # noqa: E402
+import water_entry  # noqa: E402
+
+CHECKPOINT_EVERY = 200
+
+
+class StudyError(SystemExit):
+    pass
+
+
+def read_study(path):
+    """The study file as (output folder, common sets, [(name, scene, sets)])."""
+    try:
+        root = ET.parse(path).getroot()
+    except (OSError, ET.ParseError) as e:
+        raise StudyError(f"{path}: cannot read the study file: {e}")
+    base = os.path.dirname(os.path.abspath(path))
+
+    def params(node):
+        return {c.get("name"): c.get("value") for c in node if c.tag == "Parameter"}
+
+    def sublists(node):
+        return [c for c in node if c.tag == "ParameterList"]
+
+    def sub(node, name):
+        return next((c for c in sublists(node) if c.get("name") == name), None)
+
+    def sets_of(node, where):
+        s = sub(node, "Sets")
+        out = list(params(s).values()) if s is not None else []
+        for v in out:
+            if "=" not in v:
+                raise StudyError(f"{path}: {where}/Sets: '{v}' is not PATH=VALUE")
+        return out
+
+    def scene_of(node, where):
+        p = params(node)
+        if "Scene" not in p:
+            raise StudyError(f"{path}: {where} needs a Scene")
+        scene = os.path.join(base, p["Scene"])
+        if not os.path.isfile(scene):
+            raise StudyError(f"{path}: {where}/Scene = '{p['Scene']}' not found ({scene})")
+        return scene
+
+    top = params(root)
+    cases = []
+    for c in sublists(sub(root, "Cases")) if sub(root, "Cases") is not None else []:
+        where = "Cases/" + c.get("name")
+        cases.append((c.get("name"), scene_of(c, where), sets_of(c, where)))
+    for s in sublists(sub(root, "Sweeps")) if sub(root, "Sweeps") is not None else []:
+        where = "Sweeps/" + s.get("name")
+        p = params(s)
+        for key in ("Parameter", "Values"):
+            if key not in p:
+                raise StudyError(f"{path}: {where} needs {key}")
+        values = p["Values"].split()
+        labels = p.get("Labels", "").split() or values
+        if len(labels) != len(values):
+            raise StudyError(f"{path}: {where}: {len(labels)} Labels for {len(values)} Values")
+        for v, label in zip(values, labels):
+            cases.append((f"{s.get('name')}_{label}", scene_of(s, where),
+                          sets_of(s, where) + [f"{p['Parameter']}={v}"]))
+    names = [c[0] for c in cases]
+    if not cases:
+        raise StudyError(f"{path}: no Cases and no Sweeps")
+    dup = {n for n in names if names.count(n) > 1}
+    if dup:
+        raise StudyError(f"{path}: case names used twice: {', '.join(sorted(dup))}")
+    return top.get("Output", "output/study"), sets_of(root, "Study"), cases
+
+
+class Case:
+    def __init__(self, name, scene, sets, out, plunge):
+        self.name, self.scene, self.sets = name, scene, sets
+        self.dir = os.path.join(out, "cases", name)
+        self.log = self.dir + ".log"
+        self.marker = os.path.join(self.dir, "study_case.json")
+        self.cmd = [plunge, "run", scene, "--output", self.dir] + [a for s in sets for a in ("--set", s)]
+        self.status, self.error, self.wall_s, self.progress = "pending", "", float("nan"), ""
+        self.proc = None
+
+    def finished(self):
+        try:
+            with open(self.marker) as f:
+                m = json.load(f)
+        except (OSError, ValueError):
+            return False
+        if m.get("cmd") != self.cmd:
+            return False
+        self.status, self.error, self.wall_s = m["status"], m.get("error", ""), m.get("wall_s", float("nan"))
+        return True
+
+    def start(self, threads):
+        os.makedirs(self.dir, exist_ok=True)
+        cmd = list(self.cmd)
+        checkpoint = os.path.join(self.dir, "checkpoint.h5")
+        resumed = os.path.isfile(checkpoint) and self._same_command()
+        if resumed:
+            cmd += ["--restart", checkpoint]
+        with open(os.path.join(self.dir, "study_command.json"), "w") as f:
+            json.dump({"cmd": self.cmd}, f)
+        env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+        self.logfile = open(self.log, "a" if resumed else "w")
+        self.t0 = time.time()
+        self.proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
+        self.status = "running (resumed)" if resumed else "running"
+        self.reader = threading.Thread(target=self._read, daemon=True)
+        self.reader.start()
+
+    def _same_command(self):
+        try:
+            with open(os.path.join(self.dir, "study_command.json")) as f:
+                return json.load(f).get("cmd") == self.cmd
+        except (OSError, ValueError):
+            return False
+
+    def _read(self):
+        self.tail = []
+        for line in self.proc.stdout:
+            self.logfile.write(line)
+            self.logfile.flush()
+            if line.startswith("t = "):
+                self.progress = line.strip()
+            self.tail = (self.tail + [line.rstrip()])[-20:]
+
+    def poll(self):
+        if self.proc is None or self.proc.poll() is None:
+            return False
+        self.reader.join()
+        self.logfile.close()
+        rc = self.proc.returncode
+        self.wall_s = time.time() - self.t0
+        ok = rc == 0 and any("run finished" in l for l in self.tail)
+        self.status = "ok" if ok else "failed"
+        if not ok:
+            msgs = [l for l in self.tail if l.strip() and not l.startswith("t = ")]
+            self.error = (msgs[-1] if msgs else "") + f" (exit status {rc})"
+        with open(self.marker, "w") as f:
+            json.dump({"cmd": self.cmd, "status": self.status, "error": self.error, "wall_s": self.wall_s}, f)
+        self.proc = None
+        return True
+
+
+def run_cases(cases, jobs, cores, threads_per_case=0):
+    pending = [c for c in cases if c.status == "pending"]
+    running = []
+    last = 0.0
+    while pending or running:
+        while pending and len(running) < jobs:
+            c = pending.pop(0)
+            threads = threads_per_case or max(1, cores // min(jobs, len(pending) + len(running) + 1))
+            c.start(threads)
+            print(f"[study] {c.name}: {c.status} ({threads} thread{'s' if threads > 1 else ''}): {' '.join(c.cmd[2:])}",
+                  flush=True)
+            running.append(c)
+        for c in list(running):
+            if c.poll():
+                running.remove(c)
+                print(f"[study] {c.name}: {c.status} in {c.wall_s:.0f} s{': ' + c.error if c.error else ''}", flush=True)
+        if running and time.time() - last > 20:
+            last = time.time()
+            done = sum(1 for c in cases if c.status in ("ok", "failed"))
+            print(f"[study] {done}/{len(cases)} done; " +
+                  "; ".join(f"{c.name}: {c.progress or 'starting'}" for c in running), flush=True)
+        time.sleep(0.5)
+
+
+# The comparison plots: (file, history key, time key, y label, scale).
+QUANTITIES = [
+    ("probe_pressure", "p_probe", "time", "bottom (probe) pressure [kPa]", 1e-3),
+    ("penetration", "penetration", "time", "penetration / D", None),
+    ("vertical_velocity", "vy", "time", "vertical velocity [m/s]", 1.0),
+    ("deceleration", "deceleration", "time", "fluid force / (M g)", 1.0),
+    ("drag", "drag", "time", "vertical fluid force [N/m]", 1.0),
+    ("angular_velocity", "omega", "time", "angular velocity [rad/s]", 1.0),
+    ("body_energy", "ke_body", "time", "body kinetic energy [J/m]", 1.0),
+    ("fluid_energy", "ke_fluid", "fluid_time", "fluid kinetic energy [J/m]", 1.0),
+    ("energy_transferred", "transferred", "fluid_time", "fluid KE + PE gained [J/m]", 1.0),
+    ("cavity_area", "cavity_area", "cavity_time", "open cavity area / body area", None),
+    ("splash_height", "splash", "cavity_time", "splash height / D", None),
+]
+
+
+def comparison_plots(results, fig_dir):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    os.makedirs(fig_dir, exist_ok=True)
+    files = []
+    for fname, key, tkey, label, scale in QUANTITIES:
+        fig, ax = plt.subplots(figsize=(7.5, 4.5))
+        for name, (h, m) in results.items():
+            if scale is None:
+                norm = m["D"] if key in ("penetration", "splash") else m["area"]
+            else:
+                norm = 1.0 / scale
+            y = h[key] / norm
+            if key == "p_probe":  # one sample per step: smooth the step-to-step noise over 0.2 ms
+                dt = np.median(np.diff(h[tkey])) if len(h[tkey]) > 1 else 1.0
+                y = water_entry.smooth(y, max(1, int(round(2e-4 / dt)) | 1))
+            ax.plot(h[tkey] * 1e3, y, label=name, lw=1.2)
+        ax.set_xlabel("t [ms]")
+        ax.set_ylabel(label)
+        ax.legend(fontsize=7, ncol=2)
+        path = os.path.join(fig_dir, fname + ".png")
+        vc.save_figure(fig, path)
+        plt.close(fig)
+        files.append(path)
+    for name, (h, m) in results.items():
+        fig, ax = plt.subplots(figsize=(8, 5))
+        water_entry.plot_energy(h, m, ax, name)
+        path = os.path.join(fig_dir, f"energy_{name}.png")
+        vc.save_figure(fig, path)
+        plt.close(fig)
+        files.append(path)
+    return files
+
+
+def strip(case_dir, m, path):
+    """Particles at the snapshots nearest to each phase, around the body."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    try:
+        paths = vc.snapshot_paths(case_dir)
+    except SystemExit:
+        return None
+    import h5py
+    times = []
+    for p in paths:
+        with h5py.File(p, "r") as f:
+            times.append(float(f.attrs["time"]))
+    times = np.array(times)
+    phases = [(k, v) for k, v in m["phases"].items() if np.isfinite(v)]
+    if not phases:
+        return None
+    fig, axs = plt.subplots(1, len(phases), figsize=(2.6 * len(phases), 3.6), squeeze=False)
+    D = m["D"]
+    for ax, (label, tp) in zip(axs[0], phases):
+        d = vc.load_snapshot(paths[int(np.argmin(abs(times - tp)))])
+        x, kind = d["position"], d["kind"]
+        body = x[kind == 2]
+        cx, cy = body[:, 0].mean(), body[:, 1].mean()
+        near = (abs(x[:, 0] - cx) < 3 * D) & (x[:, 1] > cy - 2 * D) & (x[:, 1] < 3 * D)
+        size = max(0.05, 60.0 * (m["dx"] / D) ** 2 * 40)
+        for k, colour in ((0, "tab:blue"), (1, "0.5"), (2, "k")):
+            sel = near & (kind == k)
+            ax.scatter(x[sel, 0] / D, x[sel, 1] / D, s=size, c=colour, linewidths=0)
+        ax.axhline(0.0, color="0.7", lw=0.5)
+        ax.set_xlim((cx - 3 * D) / D, (cx + 3 * D) / D)
+        ax.set_ylim(cy / D - 2, 3)
+        ax.set_aspect("equal")
+        ax.set_title(f"{label}\nt = {d['time'] * 1e3:.0f} ms", fontsize=8)
+        ax.tick_params(labelsize=6)
+    axs[0][0].set_ylabel("y / D")
+    vc.save_figure(fig, path)
+    plt.close(fig)
+    return path
+
+
+SUMMARY_COLUMNS = [
+    "case", "status", "error", "run_time_s", "D", "dx", "peak_pressure", "t_peak",
+    "penetration_5ms", "penetration_10ms", "penetration_20ms", "penetration_40ms",
+    "vy_5ms", "vy_10ms", "vy_20ms", "vy_40ms", "seal_time", "seal_depth", "seal_x", "seal_type",
+    "seal_to_body", "vy_at_seal", "body_top_depth_at_seal", "transferred_at_seal", "body_ke_at_seal", "ke0",
+    "t_jets", "t_separation", "t_widest", "t_post_seal_jet", "t_end",
+]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("study")
+    ap.add_argument("--output")
+    ap.add_argument("--jobs", type=int, default=0, help="cases at once (default: the cores)")
+    ap.add_argument("--threads", type=int, default=0,
+                    help="OpenMP threads per case (default: the cores shared among the running cases)")
+    ap.add_argument("--set", action="append", default=[], help="PATH=VALUE for every case (after the file's)")
+    ap.add_argument("--only", help="comma-separated case names")
+    ap.add_argument("--force", action="store_true", help="run finished cases again")
+    ap.add_argument("--analyse-only", action="store_true", help="do not run; compare what has finished")
+    ap.add_argument("--list", action="store_true", help="read the study file, list its cases and stop")
+    ap.add_argument("--plunge", default=os.path.join(vc.ROOT, "build", "plunge"))
+    a = ap.parse_args()
+    out, common, specs = read_study(a.study)
+    out = a.output or out
+    if a.list:
+        for n, sc, s in specs:
+            print(f"{n}: {os.path.relpath(sc)} " + " ".join(f"--set '{v}'" for v in common + s))
+        print(f"{a.study}: {len(specs)} cases, output {out}")
+        return 0
+    if a.only:
+        wanted = a.only.split(",")
+        unknown = [w for w in wanted if w not in [s[0] for s in specs]]
+        if unknown:
+            raise StudyError(f"--only: unknown case(s) {', '.join(unknown)}; the study has {', '.join(s[0] for s in specs)}")
+        specs = [s for s in specs if s[0] in wanted]
+    if not os.path.isfile(a.plunge):
+        raise StudyError(f"{a.plunge}: no plunge binary (build it, or give --plunge)")
+    sets_all = common + a.set + [f"Output/Checkpoint Every Steps={CHECKPOINT_EVERY}"]
+    cases = [Case(n, sc, sets_all + s, os.path.abspath(out), a.plunge) for n, sc, s in specs]
+    cores = os.cpu_count() or 1
+    jobs = a.jobs or cores
+    for c in cases:
+        if a.force and not a.analyse_only and os.path.isdir(c.dir):
+            shutil.rmtree(c.dir)  # from scratch: no skip, no resume
+        elif c.finished():
+            print(f"[study] {c.name}: already {c.status}, skipped", flush=True)
+    if not a.analyse_only:
+        run_cases(cases, jobs, cores, a.threads)
+
+    results, rows = {}, []
+    for c in cases:
+        row = {"case": c.name, "status": c.status, "error": c.error, "run_time_s": c.wall_s}
+        if c.status == "ok":
+            try:
+                h, m = water_entry.analyse(c.dir)
+                rows_m = dict(m)
+                for k, v in m["phases"].items():
+                    rows_m["t_" + k.replace("-", "_").replace(" ", "_")] = v
+                row.update({k: v for k, v in rows_m.items() if k in SUMMARY_COLUMNS})
+                results[c.name] = (h, m)
+            except Exception as e:  # a broken output is reported like a failed run
+                row.update(status="failed", error=f"analysis: {e}")
+        rows.append(row)
+    os.makedirs(out, exist_ok=True)
+    with open(os.path.join(out, "summary.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=SUMMARY_COLUMNS)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
+    print(f"[study] summary: {os.path.join(out, 'summary.csv')}")
+    if results:
+        files = comparison_plots(results, os.path.join(out, "figures"))
+        for name, (h, m) in results.items():
+            p = strip(os.path.join(out, "cases", name), m, os.path.join(out, "figures", f"strip_{name}.png"))
+            if p:
+                files.append(p)
+        print(f"[study] {len(files)} figures in {os.path.join(out, 'figures')}")
+    failed = [r["case"] for r in rows if r["status"] != "ok"]
+    if failed:
+        print(f"[study] not ok: {', '.join(failed)}")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

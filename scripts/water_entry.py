@@ -1,0 +1,248 @@
+#!/usr/bin/python3
+"""Water-entry analysis of one plunge run (bodies.csv, diagnostics.csv, cavity.csv and the resolved
+scene): histories, the cavity's seal and its type, the energy transferred to the fluid and the
+phases of the entry (Nair & Tomar 2016, section 4.1, figure 2). Used by scripts/study.py; on its
+own:
+    water_entry.py OUTPUT_DIR [--plot energy.png]      prints the measurements
+
+Conventions: the undisturbed surface is Output/Cavity/Surface Level; t = 0 is first contact (the
+body starts touching the surface); penetration = how far the body has moved down since then.
+
+Seal (cavity.csv, core/Cavity.hpp): the first measurement at which the body no longer touches the
+atmosphere and carries a closed air bubble of at least SEAL_FRACTION of its own area: the cavity
+walls have met. Its point is the highest cell of that bubble; its depth is measured below the
+undisturbed surface (negative: above it).
+
+Seal type (the vocabulary of the paper's introduction; Aristoff & Bush 2009, J. Fluid Mech. 619;
+Truscott et al. 2014, Annu. Rev. Fluid Mech. 46), from where the cavity closed, with h_s the seal
+depth and h_b the depth of the body's top at the seal:
+  surface seal       the splash closes over the cavity at or above the surface (h_s <= 0);
+  shallow seal       the cavity pinches near the surface, h_s < h_b / 3;
+  quasi-static seal  the body has all but stopped when its cavity closes (V < 0.25 sqrt(g D) at
+                     the seal): the cavity grew and collapsed in near equilibrium;
+  deep seal          otherwise: the walls meet at depth, between a third of the body's depth and
+                     the body (about half its depth for spheres; the paper's 2D circle seals close
+                     to the body). The distance from the seal to the body's top is reported too.
+No seal before the end: "open".
+
+Phases (times, s; NaN where not found), in the order of the paper's figure 2:
+  impact      first contact (t = 0);
+  jets        the first maximum of the fluid's kinetic energy: the transfer of the impact ends as
+              the jets leave the neck of the impact (the paper's point b);
+  separation  the first time the open cavity below the surface exceeds SEPARATION_FRACTION of the
+              body's area: the water has left the body's upper surface (points c-d);
+  widest      the largest open cavity (area below the surface) between separation and seal (the
+              paper's fluid-KE minimum, d-e);
+  seal        above (e);
+  post-seal jet  the highest central jet (fluid above the surface within a body radius of its axis)
+              after the seal (f).
+"""
+import argparse
+import math
+import os
+import sys
+import xml.etree.ElementTree as ET
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import validation_common as vc  # noqa: E402
+
+SEAL_FRACTION = 0.05
+SEPARATION_FRACTION = 0.05
+FIXED_TIMES = (0.005, 0.01, 0.02, 0.04)  # s: penetration and velocity reported at these
+
+
+def scene_values(out_dir):
+    """Fluid density, gravity, the first body's block (name -> text) and the cavity settings from
+    OUT_DIR/scene.resolved.xml."""
+    root = ET.parse(os.path.join(out_dir, "scene.resolved.xml")).getroot()
+
+    def sub(node, name):
+        for c in node:
+            if c.tag == "ParameterList" and c.get("name") == name:
+                return c
+        raise SystemExit(f"{out_dir}/scene.resolved.xml: no sublist '{name}'")
+
+    def params(node):
+        return {c.get("name"): c.get("value") for c in node if c.tag == "Parameter"}
+
+    def numbers(text):
+        return [float(v) for v in text.strip("{} ").split(",") if v.strip()]
+
+    fluid = params(sub(root, "Fluid"))
+    blocks = sub(sub(root, "Geometry"), "Blocks")
+    body = next(params(b) for b in blocks if b.tag == "ParameterList" and params(b).get("Kind") == "Body")
+    cavity = params(sub(sub(root, "Output"), "Cavity"))
+    semi = numbers(body["Semi-Axes"])
+    return {
+        "rho": float(fluid["Density"]),
+        "g": math.sqrt(sum(v * v for v in numbers(fluid["Gravity"]))),
+        "body_density": float(body["Density"]),
+        "semi_axes": semi,
+        "area": math.pi * semi[0] * semi[1] if body.get("Shape", "Box") == "Ellipsoid" else float("nan"),
+        "D": 2.0 * math.sqrt(semi[0] * semi[1]),  # the equal-area circle's diameter
+        "surface": float(cavity.get("Surface Level", 0.0)),
+        "dx": float(params(sub(root, "Geometry"))["Particle Spacing"]),
+    }
+
+
+def smooth(values, n):
+    """Running mean over n samples (odd; edges shortened)."""
+    if n <= 1 or len(values) < n:
+        return values
+    k = np.ones(n) / n
+    padded = np.concatenate([np.full(n // 2, values[0]), values, np.full(n // 2, values[-1])])
+    return np.convolve(padded, k, mode="valid")
+
+
+def at(t, times, values):
+    """values at time t (linear interpolation), NaN outside the run."""
+    if len(times) == 0 or t < times[0] or t > times[-1]:
+        return float("nan")
+    return float(np.interp(t, times, values))
+
+
+def seal_type(depth, body_top_depth, speed, g, D):
+    if not np.isfinite(depth):
+        return "open"
+    if depth <= 0.0:
+        return "surface"
+    if depth < body_top_depth / 3.0:
+        return "shallow"
+    if speed < 0.25 * math.sqrt(g * D):
+        return "quasi-static"
+    return "deep"
+
+
+def analyse(out_dir):
+    """The histories and measurements of one run, as a dict."""
+    s = scene_values(out_dir)
+    body = vc.read_bodies(out_dir)[0]
+    diag = vc.read_csv(os.path.join(out_dir, "diagnostics.csv"))
+    cav = vc.read_csv(os.path.join(out_dir, "cavity.csv"))
+    t = body["time"]
+    mass = s["body_density"] * s["area"]
+    y0 = body["y"][0]
+    # Fluid energies from diagnostics.csv (step 1 on), with the step-0 state taken as its first row's
+    # potential energy and no kinetic energy (the water starts at rest).
+    td = np.concatenate([[0.0], diag["time"]])
+    fluid_ke = np.concatenate([[0.0], diag["fluid_ke"]])
+    fluid_pe = np.concatenate([[diag["fluid_pe"][0]], diag["fluid_pe"]])
+    transferred = fluid_ke + fluid_pe - fluid_pe[0]
+    h = {
+        "time": t,
+        "penetration": y0 - body["y"],
+        "vy": body["vy"],
+        "omega": body["wz"],
+        "p_probe": body["p_probe"],
+        "drag": body["fy"],  # the fluid's vertical force on the body [N/m]
+        "deceleration": (body["fy"] / mass) / s["g"],  # upward acceleration by the fluid, in g
+        "ke_body": body["ke_trans"] + body["ke_rot"],
+        "ke_trans": body["ke_trans"],
+        "fluid_time": td,
+        "ke_fluid": fluid_ke,
+        "transferred": transferred,
+        "cavity_time": cav["time"],
+        "cavity_area": cav["open_volume"],
+        "cavity_width": cav["width"],
+        "splash": cav["splash"],
+        "jet": cav["jet"],
+    }
+    m = {"D": s["D"], "dx": s["dx"], "area": s["area"], "mass": mass, "ke0": float(h["ke_body"][0])}
+    ip = int(np.argmax(h["p_probe"]))
+    m["peak_pressure"], m["t_peak"] = float(h["p_probe"][ip]), float(t[ip])
+    for tf in FIXED_TIMES:
+        m[f"penetration_{tf * 1e3:g}ms"] = at(tf, t, h["penetration"])
+        m[f"vy_{tf * 1e3:g}ms"] = at(tf, t, h["vy"])
+    m["t_end"] = float(t[-1])
+
+    # Seal: the body detached from the atmosphere with an air bubble on it.
+    area = s["area"]
+    sealed = (cav["connected"] < 0.5) & (cav["attached_volume"] > SEAL_FRACTION * area) & (cav["time"] > 0)
+    if sealed.any():
+        i = int(np.argmax(sealed))
+        ts = float(cav["time"][i])
+        m["seal_time"] = ts
+        m["seal_x"] = float(cav["seal_x"][i])
+        m["seal_depth"] = s["surface"] - float(cav["seal_y"][i])
+        top = s["surface"] - (at(ts, t, body["y"]) + s["semi_axes"][1])
+        m["body_top_depth_at_seal"] = top
+        speed = abs(at(ts, t, body["vy"]))
+        m["seal_type"] = seal_type(m["seal_depth"], top, speed, s["g"], s["D"])
+        m["seal_to_body"] = top - m["seal_depth"]
+        m["vy_at_seal"] = -speed
+        m["transferred_at_seal"] = at(ts, td, transferred)
+        m["body_ke_at_seal"] = at(ts, t, h["ke_body"])
+    else:
+        ts = float("nan")
+        m.update(seal_time=ts, seal_x=ts, seal_depth=ts, body_top_depth_at_seal=ts, seal_type="open",
+                 seal_to_body=ts, vy_at_seal=ts, transferred_at_seal=ts, body_ke_at_seal=ts)
+
+    # Phases.
+    phases = {"impact": 0.0}
+    ke = smooth(fluid_ke, 5)
+    peaks = [i for i in range(1, len(ke) - 1) if ke[i] >= ke[i - 1] and ke[i] > ke[i + 1] and td[i] > 0]
+    phases["jets"] = float(td[peaks[0]]) if peaks else float("nan")
+    opened = (cav["open_volume"] > SEPARATION_FRACTION * area) & (cav["time"] > 0)
+    phases["separation"] = float(cav["time"][np.argmax(opened)]) if opened.any() else float("nan")
+    if np.isfinite(phases["separation"]):
+        end = ts if np.isfinite(ts) else cav["time"][-1]
+        window = (cav["time"] >= phases["separation"]) & (cav["time"] <= end)
+        phases["widest"] = float(cav["time"][window][np.argmax(cav["open_volume"][window])])
+    else:
+        phases["widest"] = float("nan")
+    phases["seal"] = ts
+    if np.isfinite(ts) and (cav["time"] > ts).any():
+        after = cav["time"] > ts
+        phases["post-seal jet"] = float(cav["time"][after][np.argmax(cav["jet"][after])])
+    else:
+        phases["post-seal jet"] = float("nan")
+    m["phases"] = phases
+    return h, m
+
+
+PHASE_COLOURS = {"impact": "k", "jets": "tab:orange", "separation": "tab:green", "widest": "tab:purple",
+                 "seal": "tab:red", "post-seal jet": "tab:brown"}
+
+
+def plot_energy(h, m, ax, title=""):
+    """Body and fluid kinetic energy and the energy transferred, with the phases marked."""
+    ms = 1e3
+    ax.plot(h["time"] * ms, h["ke_body"], label="body KE (translation + rotation)")
+    ax.plot(h["time"] * ms, h["ke_trans"], "--", label="body KE, translation")
+    ax.plot(h["fluid_time"] * ms, h["ke_fluid"], label="fluid KE")
+    ax.plot(h["fluid_time"] * ms, h["transferred"], ":", label="fluid KE + PE gained")
+    for name, tp in m["phases"].items():
+        if np.isfinite(tp):
+            ax.axvline(tp * ms, color=PHASE_COLOURS[name], lw=0.8, alpha=0.7)
+            ax.text(tp * ms, ax.get_ylim()[1] * 0.98, " " + name, rotation=90, va="top", fontsize=7,
+                    color=PHASE_COLOURS[name])
+    ax.set_xlabel("t [ms]")
+    ax.set_ylabel("energy [J/m]")
+    ax.set_title(title)
+    ax.legend(fontsize=7, loc="center right")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("out_dir")
+    ap.add_argument("--plot", help="PNG of the energy history with the phases")
+    a = ap.parse_args()
+    h, m = analyse(a.out_dir)
+    for k, v in m.items():
+        if k != "phases":
+            print(f"{k} = {v}")
+    for k, v in m["phases"].items():
+        print(f"phase {k}: {v * 1e3:.2f} ms")
+    if a.plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(8, 5))
+        plot_energy(h, m, ax, os.path.basename(a.out_dir.rstrip("/")))
+        vc.save_figure(fig, a.plot)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,54 @@
+#!/usr/bin/python3
+"""Checks the two-case study of test/data/entry.study.xml (ctest verify:cylinder_entry-study):
+  - the circle ran and the too-thin case failed with its message, reported in summary.csv;
+  - a second invocation skipped both (the study is resumable, nothing is run twice);
+  - the cavity analysis obeys incompressibility at every measurement: the air below the undisturbed
+    surface (open cavity + closed bubbles, core/Cavity.hpp) plus the body below it equals the water
+    raised above it, to the boundary's length (cavity walls and floor, the body's wetted surface)
+    times half a cell: whether a cell on a boundary counts;
+  - no energy is created: from step 1 on, the fluid's kinetic + potential energy gained never exceeds
+    the body's kinetic + potential energy lost (by more than 1e-6 of the entry kinetic energy).
+Usage: entry_study_check.py STUDY_DIR SECOND_RUN_LOG"""
+import csv
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
+import validation_common as vc  # noqa: E402
+import water_entry  # noqa: E402
+
+out, second = sys.argv[1], sys.argv[2]
+ok = True
+rows = {r["case"]: r for r in csv.DictReader(open(os.path.join(out, "summary.csv")))}
+ok &= vc.check("circle ran (status ok)", 0.0 if rows.get("circle", {}).get("status") == "ok" else 1.0, 0.5)
+thin = rows.get("too_thin", {})
+ok &= vc.check("too_thin reported failed with its message",
+               0.0 if thin.get("status") == "failed" and "thinner than the kernel support" in thin.get("error", "") else 1.0, 0.5)
+text = open(second).read()
+skipped = sum(f"[study] {n}: already" in text for n in ("circle", "too_thin"))
+ok &= vc.check("cases skipped by the second invocation (of 2)", 2 - skipped, 0.5)
+
+case = os.path.join(out, "cases", "circle")
+c = vc.read_csv(os.path.join(case, "cavity.csv"))
+s = water_entry.scene_values(case)
+cell = 0.5 * s["dx"]  # Output/Cavity/Cell Size (default 0.5 spacings)
+worst = 0.0
+for i in range(len(c["time"])):
+    error = abs(c["open_volume"][i] + c["closed_volume"][i] + c["body_below"][i] - c["raised_volume"][i])
+    boundary = 2 * c["bottom"][i] + 2 * c["width"][i] + math.pi * s["D"]
+    worst = max(worst, error / (boundary * 0.5 * cell))
+print(f"incompressibility of the measured cavity: largest |air + body - raised| = {worst:.3f} x (boundary x cell / 2) "
+      f"over {len(c['time'])} measurements, the last at t = {c['time'][-1] * 1e3:.1f} ms with "
+      f"{c['open_volume'][-1] * 1e6:.0f} mm^2 of open cavity")
+ok &= vc.check("incompressibility error / (boundary x cell / 2)", worst, 1.0)
+ok &= vc.check("open cavity at the end (mm^2, must be > 0)", -c["open_volume"][-1] * 1e6, 0.0, strict=True)
+
+b = vc.read_bodies(case)[0]
+d = vc.read_csv(os.path.join(case, "diagnostics.csv"))
+# From step 1 (diagnostics.csv's first row; bodies.csv's row k is step k).
+body_energy = (b["ke_trans"] + b["ke_rot"] + b["pe"])[1:]
+fluid_energy = d["fluid_ke"] + d["fluid_pe"]
+created = max((fluid_energy - fluid_energy[0]) - (body_energy[0] - body_energy)) / (b["ke_trans"][0] + b["ke_rot"][0])
+ok &= vc.check("energy created / entry energy", created, 1e-6)
+sys.exit(0 if ok else 1)
