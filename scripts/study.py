@@ -2,7 +2,7 @@
 """Run a study: a set of plunge cases from one study file, then compare them.
 
     study.py STUDY.xml [--output DIR] [--jobs N] [--set PATH=VALUE]... [--only NAME,...]
-                       [--threads N] [--force] [--analyse-only] [--list] [--plunge BINARY]
+                       [--threads N] [--force] [--retry-failed] [--analyse-only] [--list] [--plunge BINARY]
 
 The study file (NAME.study.xml) is a Teuchos XML ParameterList (examples/cylinder_entry/paper.study.xml):
     Output             folder of the study (relative to the current directory; --output wins)
@@ -12,9 +12,10 @@ The study file (NAME.study.xml) is a Teuchos XML ParameterList (examples/cylinde
                        Labels: one case NAME_LABEL per value
 Every case runs `plunge run SCENE --output DIR/cases/NAME --set ...` with OMP_NUM_THREADS set so
 that the jobs share the machine's cores (the pressure solve is serial: N one-thread cases at once
-use N cores best). A case that finished is skipped when the study runs again (its command is kept
-in cases/NAME/study_case.json); an interrupted one continues from its last checkpoint (every case
-writes one every 200 steps). A case that fails is reported in the summary with its message while the
+use N cores best). A case that finished (ok or failed) is skipped when the study runs again with
+the same command (kept in cases/NAME/study_case.json; --retry-failed runs the failed ones again,
+--force all); an interrupted one continues from its last checkpoint (every case writes one every
+200 steps). A case that fails is reported in the summary with its message while the
 others go on. Progress: one line per running case every 20 s (simulated time, %, ETA).
 
 Writes into DIR: summary.csv (one row per case, scripts/water_entry.py's measurements: peak probe
@@ -172,8 +173,13 @@ class Case:
         ok = rc == 0 and any("run finished" in l for l in self.tail)
         self.status = "ok" if ok else "failed"
         if not ok:
-            msgs = [l for l in self.tail if l.strip() and not l.startswith("t = ")]
-            self.error = (msgs[-1] if msgs else "") + f" (exit status {rc})"
+            # "plunge: run failed at step N (t = ...): <where>" and the exception's last line (before
+            # "last good state written ..."), or plunge's one-line error.
+            msgs = [l.strip() for l in self.tail if l.strip() and not l.startswith("t = ")]
+            failed = next((l for l in msgs if "run failed" in l or l.startswith("plunge: error")), "")
+            last = [l for l in msgs if "last good state" not in l]
+            reason = last[-1] if last else ""
+            self.error = " ".join(dict.fromkeys(p for p in (failed, reason) if p)) + f" (exit status {rc})"
         with open(self.marker, "w") as f:
             json.dump({"cmd": self.cmd, "status": self.status, "error": self.error, "wall_s": self.wall_s}, f)
         self.proc = None
@@ -315,7 +321,8 @@ def main():
                     help="OpenMP threads per case (default: the cores shared among the running cases)")
     ap.add_argument("--set", action="append", default=[], help="PATH=VALUE for every case (after the file's)")
     ap.add_argument("--only", help="comma-separated case names")
-    ap.add_argument("--force", action="store_true", help="run finished cases again")
+    ap.add_argument("--force", action="store_true", help="run every case again from scratch")
+    ap.add_argument("--retry-failed", action="store_true", help="run the cases that failed again (the others are kept)")
     ap.add_argument("--analyse-only", action="store_true", help="do not run; compare what has finished")
     ap.add_argument("--list", action="store_true", help="read the study file, list its cases and stop")
     ap.add_argument("--plunge", default=os.path.join(vc.ROOT, "build", "plunge"))
@@ -343,7 +350,11 @@ def main():
         if a.force and not a.analyse_only and os.path.isdir(c.dir):
             shutil.rmtree(c.dir)  # from scratch: no skip, no resume
         elif c.finished():
-            print(f"[study] {c.name}: already {c.status}, skipped", flush=True)
+            if c.status == "failed" and a.retry_failed and not a.analyse_only:
+                shutil.rmtree(c.dir)
+                c.status, c.error = "pending", ""
+            else:
+                print(f"[study] {c.name}: already {c.status}, skipped", flush=True)
     if not a.analyse_only:
         run_cases(cases, jobs, cores, a.threads)
 

@@ -58,7 +58,10 @@
     <Parameter name="Maximum Time Step" type="double" value="1.0e-4"/>
   </ParameterList>
   <ParameterList name="Linear Solver">
+    <!-- MueLu with GMRES, not CG: near the seal the pressure matrix can lose positive definiteness
+         (the wide tank at D/20 broke CG down at step 972; GMRES went on). -->
     <Parameter name="Include" type="string" value="cg-muelu.xml"/>
+    <Parameter name="Solver Type" type="string" value="GMRES"/>
   </ParameterList>
   <ParameterList name="Output">
     <Parameter name="Directory" type="string" value="output/cylinder_entry"/>

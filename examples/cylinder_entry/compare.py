@@ -1,0 +1,142 @@
+#!/usr/bin/python3
+"""The paper's statements (Nair & Tomar 2016, section 4) against a finished study of
+paper.study.xml (scripts/study.py), each AGREE or DISAGREE with the numbers behind it, and the
+summary as a Markdown table:
+    compare.py STUDY_DIR [--table results.md]
+A statement whose cases are missing or failed is SKIPPED. The exit status is 0 (disagreeing with the
+paper is a finding, not an error) unless no statement could be checked.
+"""
+import argparse
+import csv
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+import water_entry  # noqa: E402
+
+SHAPES = ["ar0.5", "ar0.8", "circle", "ar1.2", "ar1.5"]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("study_dir")
+    ap.add_argument("--table", help="write the summary and the statements as Markdown")
+    a = ap.parse_args()
+    rows = {r["case"]: r for r in csv.DictReader(open(os.path.join(a.study_dir, "summary.csv")))}
+    runs = {}
+    for name, r in rows.items():
+        if r["status"] == "ok":
+            runs[name] = water_entry.analyse(os.path.join(a.study_dir, "cases", name))
+    lines = []
+
+    def statement(text, cases, test):
+        if not all(c in runs for c in cases):
+            lines.append(("SKIPPED", text, "cases missing: " + ", ".join(c for c in cases if c not in runs)))
+            return
+        agree, numbers = test()
+        lines.append(("AGREE" if agree else "DISAGREE", text, numbers))
+
+    def at(name, key, t, tkey="time"):
+        h = runs[name][0]
+        return float(np.interp(t, h[tkey], h[key]))
+
+    def smooth_p(name, t):
+        h = runs[name][0]
+        dt = np.median(np.diff(h["time"]))
+        p = water_entry.smooth(h["p_probe"], max(1, int(round(2e-4 / dt)) | 1))
+        return float(np.interp(t, h["time"], p))
+
+    def ar05_slower():
+        ke = {c: at(c, "ke_body", 0.005) / runs[c][1]["ke0"] for c in SHAPES}
+        return max(ke, key=ke.get) == "ar0.5", "body KE / entry KE at 5 ms: " + ", ".join(
+            f"{c} {v:.3f}" for c, v in ke.items())
+    statement("AR 0.5 loses its kinetic energy more slowly at the start of the entry (figure 3)", SHAPES, ar05_slower)
+
+    def merge():
+        early = [smooth_p(c, 0.002) for c in SHAPES]
+        late = [smooth_p(c, 0.007) for c in SHAPES]
+        spread = lambda v: (max(v) - min(v)) / np.mean(v)
+        return spread(late) < 0.5 * spread(early), (
+            f"bottom-pressure spread (max - min) / mean: {spread(early):.2f} at 2 ms, {spread(late):.2f} at 7 ms "
+            f"({', '.join(f'{c} {p / 1e3:.2f}' for c, p in zip(SHAPES, late))} kPa at 7 ms)")
+    statement("The bottom pressures of all shapes merge near 7 ms (figure 4)", SHAPES, merge)
+
+    def spin_lowers():
+        peaks = {c: float(rows[c]["peak_pressure"]) for c in ("circle", "spin157", "spin200")}
+        return peaks["spin200"] < peaks["spin157"] < peaks["circle"], "peak bottom pressure: " + ", ".join(
+            f"{c} {p / 1e3:.1f} kPa" for c, p in peaks.items())
+    statement("Spin lowers the impact pressure (figure 10)", ["circle", "spin157", "spin200"], spin_lowers)
+
+    def spin_slower():
+        pen = {c: float(rows[c]["penetration_20ms"]) / runs[c][1]["D"] for c in ("circle", "spin157", "spin200")}
+        return pen["spin200"] < pen["spin157"] < pen["circle"], "penetration / D at 20 ms: " + ", ".join(
+            f"{c} {v:.3f}" for c, v in pen.items())
+    statement("More spin, slower penetration (figure 11)", ["circle", "spin157", "spin200"], spin_slower)
+
+    def spin_transfer():
+        e = {c: at(c, "transferred", 0.04, "fluid_time") / runs[c][1]["ke0"] for c in ("circle", "spin157", "spin200")}
+        return e["spin200"] == min(e.values()), "fluid energy gained / entry KE at 40 ms: " + ", ".join(
+            f"{c} {v:.3f}" for c, v in e.items())
+    statement("The fastest spin gives the fluid the least energy (figure 12)", ["circle", "spin157", "spin200"],
+              spin_transfer)
+
+    def spin_delay():
+        t = {c: runs[c][1]["phases"]["widest"] for c in ("circle", "spin157", "spin200")}
+        return t["spin157"] > t["circle"] and t["spin200"] > t["circle"], "largest cavity at: " + ", ".join(
+            f"{c} {v * 1e3:.1f} ms" for c, v in t.items())
+    statement("With spin the widest cavity (fluid-KE minimum) comes later (figure 12b)",
+              ["circle", "spin157", "spin200"], spin_delay)
+
+    def deep():
+        r = rows["circle"]
+        return r["seal_type"] == "deep", (f"seal {r['seal_type']} at {float(r['seal_time']) * 1e3:.1f} ms, "
+                                          f"{float(r['seal_depth']) / runs['circle'][1]['D']:.2f} D deep, "
+                                          f"{float(r['seal_to_body']) / runs['circle'][1]['D']:.2f} D above the body")
+    statement("The circle at Fr 4.6 seals deep, close to the cylinder (figure 1e)", ["circle"], deep)
+
+    densities = ["rho500", "circle", "rho2000", "rho4000"]
+
+    def density_later():
+        t = [float(rows[c]["seal_time"]) for c in densities]
+        d = [float(rows[c]["seal_to_body"]) for c in densities]
+        ok = all(np.isfinite(t)) and all(np.diff(t) > 0) and all(np.diff(d) > 0)
+        return ok, "seal time, distance to the body / D: " + ", ".join(
+            f"{c} {ti * 1e3:.1f} ms {di / runs[c][1]['D']:.2f}" for c, ti, di in zip(densities, t, d))
+    statement("Denser cylinders pinch off later and farther from the body (figure 15)", densities, density_later)
+
+    for verdict, text, numbers in lines:
+        print(f"{verdict:9s} {text}: {numbers}")
+    if a.table:
+        cols = [("case", "case", ""), ("peak_pressure", "peak p [kPa]", 1e-3), ("t_peak", "at [ms]", 1e3),
+                ("penetration_20ms", "pen. 20 ms [D]", "D"), ("vy_20ms", "vy 20 ms [m/s]", 1),
+                ("seal_time", "seal [ms]", 1e3), ("seal_depth", "seal depth [D]", "D"), ("seal_type", "type", ""),
+                ("transferred_at_seal", "to fluid at seal / KE0", "KE0"), ("run_time_s", "run [s]", 1)]
+        with open(a.table, "w") as f:
+            f.write("| " + " | ".join(c[1] for c in cols) + " |\n|" + "---|" * len(cols) + "\n")
+            for name, r in rows.items():
+                cells = []
+                for key, _, scale in cols:
+                    v = r.get(key, "")
+                    if scale in ("", None) or v in ("", "nan"):
+                        cells.append(v if r["status"] == "ok" or key == "case" else (r["status"] if key == "peak_pressure" else ""))
+                        continue
+                    x = float(v)
+                    if scale == "D":
+                        x /= runs[name][1]["D"] if name in runs else float("nan")
+                    elif scale == "KE0":
+                        x /= runs[name][1]["ke0"] if name in runs else float("nan")
+                    else:
+                        x *= scale
+                    cells.append(f"{x:.3g}")
+                f.write("| " + " | ".join(cells) + " |\n")
+            f.write("\n| verdict | the paper says | measured |\n|---|---|---|\n")
+            for verdict, text, numbers in lines:
+                f.write(f"| {verdict} | {text} | {numbers} |\n")
+        print(f"table: {a.table}")
+    return 0 if any(v != "SKIPPED" for v, _, _ in lines) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
