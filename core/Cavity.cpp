@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 
 namespace plunge {
@@ -86,6 +87,7 @@ CavityMeasure<Dim> measureCavity(const ParticleSet<Dim>& ps, const CavitySetting
   const double faceVolume = s.spacing > 0 ? (s.wetRadius - 0.5 * s.spacing) * std::pow(s.cell, Dim - 1) : 0.0;
   long bestAttached = 0;
   std::vector<long> widthLo(n[V], -1), widthHi(n[V], -1);
+  std::vector<unsigned char> atmosphereCell(total, 0);
   for (long start = 0; start < total; ++start) {
     if (grid[start] != Air || label[start] >= 0) continue;
     const int id = static_cast<int>(start);
@@ -119,6 +121,7 @@ CavityMeasure<Dim> measureCavity(const ParticleSet<Dim>& ps, const CavitySetting
     }
     if (atmosphere) {
       m.openVolume += facesBelow * faceVolume;
+      for (const long c : cells) atmosphereCell[c] = 1;
       for (const long c : cells) {
         if (centreOf(c, V) >= s.surfaceLevel) continue;
         m.openVolume += cellVolume;
@@ -147,8 +150,27 @@ CavityMeasure<Dim> measureCavity(const ParticleSet<Dim>& ps, const CavitySetting
       for (int d = 0; d < Dim; ++d) m.sealPoint[d] = centreOf(top, d);
     }
   }
+  const double shift = s.spacing > 0 ? s.wetRadius - 0.5 * s.spacing : 0.0;  // the boundary correction
+  // The axis level: up the body's vertical axis from its highest cell there to the first atmosphere cell.
+  {
+    long column = 0;
+    bool inWindow = true;
+    for (int d = 0; d < V; ++d) {
+      const long i = static_cast<long>(std::floor((bodyCentre[d] - s.lo[d]) / s.cell));
+      inWindow = inWindow && i >= 0 && i < n[d];
+      column += std::clamp(i, 0L, n[d] - 1) * stride[d];
+    }
+    long iv = -1;
+    for (long k = 0; k < n[V] && inWindow; ++k)
+      if (grid[column + k * stride[V]] == Body) iv = k;
+    m.axisLevel = std::numeric_limits<double>::quiet_NaN();
+    for (long k = iv + 1; iv >= 0 && k < n[V]; ++k)
+      if (atmosphereCell[column + k * stride[V]]) {
+        m.axisLevel = s.lo[V] + k * s.cell - shift - s.surfaceLevel;  // the cell's lower face, corrected
+        break;
+      }
+  }
   // The same boundary shift for the cavity's width (two boundaries) and bottom (one).
-  const double shift = s.spacing > 0 ? s.wetRadius - 0.5 * s.spacing : 0.0;
   for (long iv = 0; iv < n[V]; ++iv)
     if (widthLo[iv] >= 0) m.width = std::max(m.width, (widthHi[iv] - widthLo[iv] + 1) * s.cell + 2 * shift);
   if (m.openVolume > 0) m.bottom += 0.5 * s.cell + shift;  // from the lowest cell's centre to its boundary

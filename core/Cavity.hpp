@@ -16,6 +16,9 @@
 //   splash           the highest fluid particle above the surface (in the window);
 //   jet              the highest fluid particle above the surface within a body radius of the body's
 //                    vertical axis (the central jet after the seal);
+//   axis level       the height above the surface of the lowest atmosphere cell above the body on
+//                    its vertical axis: the body's top while its cavity is open; after the seal
+//                    the top of the water that closed it, which rises as the post-seal jet;
 //   raised volume    the fluid particles' volume above the surface, and
 //   body below       the body particles' volume below it: incompressibility makes the air below the
 //                    surface plus the body below it equal the water raised above it.
@@ -57,6 +60,7 @@ struct CavityMeasure {
   double bottom = 0.0;  // depth below the surface (>= 0), 0 when there is no open cavity
   double splash = 0.0;
   double jet = 0.0;
+  double axisLevel = 0.0;
   double raisedVolume = 0.0;
   double bodyBelow = 0.0;
 };

@@ -39,7 +39,7 @@ CavityLog<Dim>::CavityLog(const Teuchos::ParameterList& scene, const Simulation<
 template <int Dim>
 const char* CavityLog<Dim>::header() {
   return "step,time,open_volume,connected,attached_volume,seal_x,seal_y,seal_z,bubbles,width,bottom,splash,jet,"
-         "closed_volume,raised_volume,body_below";
+         "closed_volume,raised_volume,body_below,axis_level";
 }
 
 template <int Dim>
@@ -52,7 +52,7 @@ void CavityLog<Dim>::writeRow(std::ostream& csv, const Simulation<Dim>& sim) con
       << m.attachedVolume;
   for (int d = 0; d < 3; ++d) csv << ',' << (d < Dim && m.attachedVolume > 0 ? m.sealPoint[d] : 0.0);
   csv << ',' << m.bubbles << ',' << m.width << ',' << m.bottom << ',' << m.splash << ',' << m.jet << ','
-      << m.closedVolume << ',' << m.raisedVolume << ',' << m.bodyBelow << '\n';
+      << m.closedVolume << ',' << m.raisedVolume << ',' << m.bodyBelow << ',' << m.axisLevel << '\n';
 }
 
 template class CavityLog<2>;

@@ -1,6 +1,6 @@
 // cavity.csv (Output/Cavity): the cavity measurements of core/Cavity.hpp every N steps, one row
 // per measurement: step,time,open_volume,connected,attached_volume,seal_x,seal_y,seal_z,bubbles,
-// width,bottom,splash,jet,closed_volume,raised_volume,body_below (volumes are areas per metre of
+// width,bottom,splash,jet,closed_volume,raised_volume,body_below,axis_level (volumes are areas per metre of
 // depth in 2D; seal_z is 0 in 2D).
 #pragma once
 

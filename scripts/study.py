@@ -10,6 +10,8 @@ The study file (NAME.study.xml) is a Teuchos XML ParameterList (examples/cylinde
     Cases/NAME         Scene (relative to the study file) and an optional Sets sublist
     Sweeps/NAME        Scene, Parameter (a scene path), Values (space separated) and optional
                        Labels: one case NAME_LABEL per value
+    Groups/NAME        Cases (space separated): the comparison plots are drawn per group too
+                       (figures/NAME_QUANTITY.png), like the paper's figures per family of cases
 Every case runs `plunge run SCENE --output DIR/cases/NAME --set ...` with OMP_NUM_THREADS set so
 that the jobs share the machine's cores (the pressure solve is serial: N one-thread cases at once
 use N cores best). A case that finished (ok or failed) is skipped when the study runs again with
@@ -19,7 +21,7 @@ the same command (kept in cases/NAME/study_case.json; --retry-failed runs the fa
 others go on. Progress: one line per running case every 20 s (simulated time, %, ETA).
 
 Writes into DIR: summary.csv (one row per case, scripts/water_entry.py's measurements: peak probe
-pressure and its time, penetration and velocity at fixed times, seal time/depth/type, energy
+pressure and its time, the probe pressure at 1 and 5 ms, penetration and velocity at fixed times, seal time/depth/type, energy
 transferred at the seal, run time), figures/QUANTITY.png (one curve per case), figures/energy_NAME.png
 (energies with the entry's phases marked) and figures/strip_NAME.png (particles at the phases).
 """
@@ -49,7 +51,7 @@ class StudyError(SystemExit):
 
 
 def read_study(path):
-    """The study file as (output folder, common sets, [(name, scene, sets)])."""
+    """The study file as (output folder, common sets, [(name, scene, sets)], {group: [case names]})."""
     try:
         root = ET.parse(path).getroot()
     except (OSError, ET.ParseError) as e:
@@ -106,7 +108,15 @@ def read_study(path):
     dup = {n for n in names if names.count(n) > 1}
     if dup:
         raise StudyError(f"{path}: case names used twice: {', '.join(sorted(dup))}")
-    return top.get("Output", "output/study"), sets_of(root, "Study"), cases
+    groups = {}
+    for g in sublists(sub(root, "Groups")) if sub(root, "Groups") is not None else []:
+        members = params(g).get("Cases", "").split()
+        unknown = [m for m in members if m not in names]
+        if unknown or not members:
+            raise StudyError(f"{path}: Groups/{g.get('name')}/Cases: " +
+                             (f"unknown case(s) {', '.join(unknown)}" if unknown else "empty"))
+        groups[g.get("name")] = members
+    return top.get("Output", "output/study"), sets_of(root, "Study"), cases, groups
 
 
 class Case:
@@ -223,20 +233,25 @@ QUANTITIES = [
     ("energy_transferred", "transferred", "fluid_time", "fluid KE + PE gained [J/m]", 1.0),
     ("cavity_area", "cavity_area", "cavity_time", "open cavity area / body area", None),
     ("splash_height", "splash", "cavity_time", "splash height / D", None),
+    ("axis_level", "axis_level", "cavity_time", "water level on the body's axis / D", None),
 ]
 
 
-def comparison_plots(results, fig_dir):
+def comparison_plots(results, fig_dir, groups):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     os.makedirs(fig_dir, exist_ok=True)
     files = []
-    for fname, key, tkey, label, scale in QUANTITIES:
+    sets = [("", list(results))] + [(g + "_", [c for c in members if c in results]) for g, members in groups.items()]
+    for (prefix, members), (fname, key, tkey, label, scale) in [(s, q) for s in sets for q in QUANTITIES]:
+        if not members:
+            continue
         fig, ax = plt.subplots(figsize=(7.5, 4.5))
-        for name, (h, m) in results.items():
+        for name in members:
+            h, m = results[name]
             if scale is None:
-                norm = m["D"] if key in ("penetration", "splash") else m["area"]
+                norm = m["D"] if key in ("penetration", "splash", "axis_level") else m["area"]
             else:
                 norm = 1.0 / scale
             y = h[key] / norm
@@ -247,7 +262,7 @@ def comparison_plots(results, fig_dir):
         ax.set_xlabel("t [ms]")
         ax.set_ylabel(label)
         ax.legend(fontsize=7, ncol=2)
-        path = os.path.join(fig_dir, fname + ".png")
+        path = os.path.join(fig_dir, prefix + fname + ".png")
         vc.save_figure(fig, path)
         plt.close(fig)
         files.append(path)
@@ -298,13 +313,14 @@ def strip(case_dir, m, path):
         ax.set_title(f"{label}\nt = {d['time'] * 1e3:.0f} ms", fontsize=8)
         ax.tick_params(labelsize=6)
     axs[0][0].set_ylabel("y / D")
-    vc.save_figure(fig, path)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
 
 
 SUMMARY_COLUMNS = [
-    "case", "status", "error", "run_time_s", "D", "dx", "peak_pressure", "t_peak",
+    "case", "status", "error", "run_time_s", "D", "dx", "peak_pressure", "t_peak", "p_1ms", "p_5ms",
     "penetration_5ms", "penetration_10ms", "penetration_20ms", "penetration_40ms",
     "vy_5ms", "vy_10ms", "vy_20ms", "vy_40ms", "seal_time", "seal_depth", "seal_x", "seal_type",
     "seal_to_body", "vy_at_seal", "body_top_depth_at_seal", "transferred_at_seal", "body_ke_at_seal", "ke0",
@@ -327,7 +343,7 @@ def main():
     ap.add_argument("--list", action="store_true", help="read the study file, list its cases and stop")
     ap.add_argument("--plunge", default=os.path.join(vc.ROOT, "build", "plunge"))
     a = ap.parse_args()
-    out, common, specs = read_study(a.study)
+    out, common, specs, groups = read_study(a.study)
     out = a.output or out
     if a.list:
         for n, sc, s in specs:
@@ -380,7 +396,7 @@ def main():
             w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
     print(f"[study] summary: {os.path.join(out, 'summary.csv')}")
     if results:
-        files = comparison_plots(results, os.path.join(out, "figures"))
+        files = comparison_plots(results, os.path.join(out, "figures"), groups)
         for name, (h, m) in results.items():
             p = strip(os.path.join(out, "cases", name), m, os.path.join(out, "figures", f"strip_{name}.png"))
             if p:

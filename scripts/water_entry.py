@@ -27,15 +27,16 @@ No seal before the end: "open".
 
 Phases (times, s; NaN where not found), in the order of the paper's figure 2:
   impact      first contact (t = 0);
-  jets        the first maximum of the fluid's kinetic energy: the transfer of the impact ends as
-              the jets leave the neck of the impact (the paper's point b);
+  jets        the splash (highest fluid above the surface) first reaches half the body's
+              equal-area diameter: the jets have left the neck of the impact (the paper's point b);
   separation  the first time the open cavity below the surface exceeds SEPARATION_FRACTION of the
               body's area: the water has left the body's upper surface (points c-d);
   widest      the largest open cavity (area below the surface) between separation and seal (the
               paper's fluid-KE minimum, d-e);
   seal        above (e);
-  post-seal jet  the highest central jet (fluid above the surface within a body radius of its axis)
-              after the seal (f).
+  post-seal jet  after the seal, the highest axis level (cavity.csv axis_level: the top of the water
+              on the body's axis, above the sealed bubble), where it is above the surface; else the
+              highest fluid within a body radius of the axis (runs without axis_level) (f).
 """
 import argparse
 import math
@@ -148,10 +149,17 @@ def analyse(out_dir):
         "cavity_width": cav["width"],
         "splash": cav["splash"],
         "jet": cav["jet"],
+        "axis_level": cav.get("axis_level", np.full(len(cav["time"]), np.nan)),
     }
     m = {"D": s["D"], "dx": s["dx"], "area": s["area"], "mass": mass, "ke0": float(h["ke_body"][0])}
     ip = int(np.argmax(h["p_probe"]))
     m["peak_pressure"], m["t_peak"] = float(h["p_probe"][ip]), float(t[ip])
+    # The probe pressure peaks at the first step (the impact singularity of potential theory: its
+    # value there depends on dt and dx), so it is also reported at fixed times, averaged over 0.2 ms.
+    dt = np.median(np.diff(t)) if len(t) > 1 else 1.0
+    p_mean = smooth(h["p_probe"], max(1, int(round(2e-4 / dt)) | 1))
+    for tf in (0.001, 0.005):
+        m[f"p_{tf * 1e3:g}ms"] = at(tf, t, p_mean)
     for tf in FIXED_TIMES:
         m[f"penetration_{tf * 1e3:g}ms"] = at(tf, t, h["penetration"])
         m[f"vy_{tf * 1e3:g}ms"] = at(tf, t, h["vy"])
@@ -181,9 +189,8 @@ def analyse(out_dir):
 
     # Phases.
     phases = {"impact": 0.0}
-    ke = smooth(fluid_ke, 5)
-    peaks = [i for i in range(1, len(ke) - 1) if ke[i] >= ke[i - 1] and ke[i] > ke[i + 1] and td[i] > 0]
-    phases["jets"] = float(td[peaks[0]]) if peaks else float("nan")
+    jets = cav["splash"] > 0.5 * s["D"]
+    phases["jets"] = float(cav["time"][np.argmax(jets)]) if jets.any() else float("nan")
     opened = (cav["open_volume"] > SEPARATION_FRACTION * area) & (cav["time"] > 0)
     phases["separation"] = float(cav["time"][np.argmax(opened)]) if opened.any() else float("nan")
     if np.isfinite(phases["separation"]):
@@ -193,11 +200,16 @@ def analyse(out_dir):
     else:
         phases["widest"] = float("nan")
     phases["seal"] = ts
+    phases["post-seal jet"] = float("nan")
     if np.isfinite(ts) and (cav["time"] > ts).any():
         after = cav["time"] > ts
-        phases["post-seal jet"] = float(cav["time"][after][np.argmax(cav["jet"][after])])
-    else:
-        phases["post-seal jet"] = float("nan")
+        level = cav.get("axis_level")
+        if level is not None and np.nanmax(np.where(after, level, np.nan), initial=-np.inf) > 0:
+            i = int(np.nanargmax(np.where(after, level, np.nan)))
+            phases["post-seal jet"] = float(cav["time"][i])
+            m["post_seal_jet_height"] = float(level[i])
+        elif level is None:
+            phases["post-seal jet"] = float(cav["time"][after][np.argmax(cav["jet"][after])])
     m["phases"] = phases
     return h, m
 

@@ -66,6 +66,7 @@ TEST(Cavity, AnOpenChannelToTheBodyIsAnOpenCavity) {
   EXPECT_DOUBLE_EQ(m.splash, 0.2);
   EXPECT_NEAR(m.jet, 0.1, 1e-12);
   EXPECT_NEAR(m.raisedVolume, 2 * dx * dx, 1e-15);              // the two drops
+  EXPECT_NEAR(m.axisLevel, 0.6 - 1.0, 0.5 * dx);                // open: the disc's top
   EXPECT_NEAR(m.bodyBelow, M_PI * R * R, 2 * M_PI * R * dx / 2);  // the disc, to its staircase
 }
 
@@ -81,6 +82,7 @@ TEST(Cavity, APluggedChannelIsASealedBubbleAttachedToTheBody) {
   EXPECT_NEAR(m.sealPoint[0], 0.5, 0.05);
   EXPECT_NEAR(m.sealPoint[1], 0.8, dx);  // the plug's lower face: where the walls met (a cell centre)
   EXPECT_NEAR(m.bottom, 0.1, 0.5 * dx);  // the open part ends at the plug's top
+  EXPECT_NEAR(m.axisLevel, 0.9 - 1.0, 0.5 * dx);  // sealed: the plug's top
 }
 
 TEST(Cavity, AClosedBubbleAwayFromTheBodyIsABubbleButNotTheCavity) {

@@ -16,4 +16,10 @@
     <ParameterList name="rho2000"><Parameter name="Scene" type="string" value="rho2000.xml"/></ParameterList>
     <ParameterList name="rho4000"><Parameter name="Scene" type="string" value="rho4000.xml"/></ParameterList>
   </ParameterList>
+  <!-- The paper's figures by family: shapes (figures 3-5), spin (10-12), density (15). -->
+  <ParameterList name="Groups">
+    <ParameterList name="shapes"><Parameter name="Cases" type="string" value="ar0.5 ar0.8 circle ar1.2 ar1.5"/></ParameterList>
+    <ParameterList name="spin"><Parameter name="Cases" type="string" value="circle spin157 spin200"/></ParameterList>
+    <ParameterList name="density"><Parameter name="Cases" type="string" value="rho500 circle rho2000 rho4000"/></ParameterList>
+  </ParameterList>
 </ParameterList>
