@@ -95,3 +95,49 @@ TEST(Cavity, AClosedBubbleAwayFromTheBodyIsABubbleButNotTheCavity) {
   EXPECT_NEAR(m.closedVolume, 0.05 * 0.05, 4 * 0.05 * 0.25 * dx);
   EXPECT_NEAR(m.openVolume, 0.01, (2 * 0.1 + 0.1) * 0.25 * dx);
 }
+
+// The same measurement in 3D: a sphere (R = 0.1 at the centre of a 0.4 m cube of water, surface
+// z = 0.4) under a square shaft 0.16 x 0.16 up to the surface: the open volume is the shaft's above
+// the sphere's cap (at least the part above the cap's top, at most the shaft above the centre), to
+// its wall area times half a cell.
+TEST(Cavity, AShaftAboveASphereIsItsOpenVolumeIn3D) {
+  const double h = 0.02, Rs = 0.1, side = 0.16;
+  std::vector<Vec<3>> water, ball;
+  auto inShaft = [&](double x, double y, double z) {
+    return std::abs(x - 0.2) < side / 2 && std::abs(y - 0.2) < side / 2 && z > 0.2;
+  };
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j)
+      for (int k = 0; k < 20; ++k) {
+        const double x = (i + 0.5) * h, y = (j + 0.5) * h, z = (k + 0.5) * h;
+        if (std::sqrt(std::pow(x - 0.2, 2) + std::pow(y - 0.2, 2) + std::pow(z - 0.2, 2)) < Rs) ball.push_back({x, y, z});
+        else if (!inShaft(x, y, z)) water.push_back({x, y, z});
+      }
+  ParticleBuilder<3> b;
+  b.add(water, ParticleKind::Fluid, 1000.0, h);
+  b.add(ball, ParticleKind::Body, 1000.0, h, 0);
+  CavitySettings<3> s;
+  s.lo = {0.0, 0.0, 0.0};
+  s.hi = {0.4, 0.4, 0.5};
+  s.surfaceLevel = 0.4;
+  s.cell = 0.5 * h;
+  s.wetRadius = h;
+  s.spacing = h;
+  const auto m = measureCavity<3>(b.build(), s, {0.2, 0.2, 0.2}, Rs);
+  // Exact: the shaft above z = 0.2 less the sphere's cap inside it (midpoint quadrature).
+  double cap = 0.0;
+  const int nq = 400;
+  for (int i = 0; i < nq; ++i)
+    for (int j = 0; j < nq; ++j) {
+      const double x = side * ((i + 0.5) / nq - 0.5), y = side * ((j + 0.5) / nq - 0.5);
+      cap += std::sqrt(std::max(0.0, Rs * Rs - x * x - y * y)) * std::pow(side / nq, 2);
+    }
+  const double exact = side * side * 0.2 - cap, capTop = 0.2 + Rs;
+  const double walls = 4 * side * (0.4 - 0.2) + side * side;  // the shaft's walls and the cap's area, about
+  std::cout << "3D shaft: open volume " << m.openVolume << " (exact " << exact << "), connected " << m.connected
+            << ", axis level " << m.axisLevel << "\n";
+  EXPECT_TRUE(m.connected);
+  EXPECT_NEAR(m.openVolume, exact, walls * 0.25 * h);
+  EXPECT_NEAR(m.axisLevel, capTop - 0.4, h);
+  EXPECT_NEAR(m.width, side, 0.5 * h);
+}
