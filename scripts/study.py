@@ -31,6 +31,7 @@ import json
 import math
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import threading
@@ -152,7 +153,10 @@ class Case:
         env = dict(os.environ, OMP_NUM_THREADS=str(threads))
         self.logfile = open(self.log, "a" if resumed else "w")
         self.t0 = time.time()
-        self.proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
+        # Its own session: a Ctrl-C reaches the driver only, which hands each case one SIGINT (a second
+        # would kill plunge before its checkpoint).
+        self.proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
+                                     start_new_session=True)
         self.status = "running (resumed)" if resumed else "running"
         self.reader = threading.Thread(target=self._read, daemon=True)
         self.reader.start()
@@ -372,7 +376,23 @@ def main():
             else:
                 print(f"[study] {c.name}: already {c.status}, skipped", flush=True)
     if not a.analyse_only:
-        run_cases(cases, jobs, cores, a.threads)
+        def interrupt(signum, frame):
+            raise KeyboardInterrupt
+        signal.signal(signal.SIGINT, interrupt)  # also when started in the background (SIGINT ignored)
+        signal.signal(signal.SIGTERM, interrupt)
+        try:
+            run_cases(cases, jobs, cores, a.threads)
+        except KeyboardInterrupt:
+            # Each running case finishes its step, writes its checkpoint and stops.
+            for c in cases:
+                if c.proc is not None:
+                    c.proc.send_signal(signal.SIGINT)
+            for c in cases:
+                if c.proc is not None:
+                    c.proc.wait()
+            print("[study] interrupted: the running cases wrote their checkpoints; run the same command again "
+                  "to continue", flush=True)
+            return 130
 
     results, rows = {}, []
     for c in cases:
