@@ -224,7 +224,9 @@ def run_cases(cases, jobs, cores, threads_per_case=0):
         time.sleep(0.5)
 
 
-# The comparison plots: (file, history key, time key, y label, scale).
+# The comparison plots: (file, history key, time key, y label, scale); ZOOMED: also drawn over the
+# first 20 ms with a log scale (the impact's decay), as figures/[GROUP_]FILE_early.png.
+ZOOMED = ("probe_pressure", "deceleration", "drag")
 QUANTITIES = [
     ("probe_pressure", "p_probe", "time", "bottom (probe) pressure [kPa]", 1e-3),
     ("penetration", "penetration", "time", "penetration / D", None),
@@ -248,7 +250,8 @@ def comparison_plots(results, fig_dir, groups):
     os.makedirs(fig_dir, exist_ok=True)
     files = []
     sets = [("", list(results))] + [(g + "_", [c for c in members if c in results]) for g, members in groups.items()]
-    for (prefix, members), (fname, key, tkey, label, scale) in [(s, q) for s in sets for q in QUANTITIES]:
+    quantities = QUANTITIES + [(f + "_early",) + q[1:] for q in QUANTITIES for f in [q[0]] if f in ZOOMED]
+    for (prefix, members), (fname, key, tkey, label, scale) in [(s, q) for s in sets for q in quantities]:
         if not members:
             continue
         fig, ax = plt.subplots(figsize=(7.5, 4.5))
@@ -265,6 +268,9 @@ def comparison_plots(results, fig_dir, groups):
             ax.plot(h[tkey] * 1e3, y, label=name, lw=1.2)
         ax.set_xlabel("t [ms]")
         ax.set_ylabel(label)
+        if fname.endswith("_early"):
+            ax.set_xlim(0, 20)
+            ax.set_yscale("log")
         ax.legend(fontsize=7, ncol=2)
         path = os.path.join(fig_dir, prefix + fname + ".png")
         vc.save_figure(fig, path)

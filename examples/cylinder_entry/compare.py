@@ -55,12 +55,14 @@ def main():
     statement("AR 0.5 loses its kinetic energy more slowly at the start of the entry (figure 3)", SHAPES, ar05_slower)
 
     def merge():
-        early = [smooth_p(c, 0.002) for c in SHAPES]
-        late = [smooth_p(c, 0.007) for c in SHAPES]
-        spread = lambda v: (max(v) - min(v)) / np.mean(v)
-        return spread(late) < 0.5 * spread(early), (
-            f"bottom-pressure spread (max - min) / mean: {spread(early):.2f} at 2 ms, {spread(late):.2f} at 7 ms "
-            f"({', '.join(f'{c} {p / 1e3:.2f}' for c, p in zip(SHAPES, late))} kPa at 7 ms)")
+        # Where the shapes' bottom pressures are closest, (max - min) / mean over 0.5 ... 15 ms.
+        times = np.arange(0.0005, 0.015, 0.00025)
+        spread = np.array([np.ptp(v) / np.mean(v) for v in ([smooth_p(c, t) for c in SHAPES] for t in times)])
+        i = int(np.argmin(spread))
+        at7 = [smooth_p(c, 0.007) for c in SHAPES]
+        return 0.005 <= times[i] <= 0.009, (
+            f"closest at {times[i] * 1e3:.2f} ms (spread (max - min) / mean {spread[i]:.2f}); at 7 ms the spread is "
+            f"{np.ptp(at7) / np.mean(at7):.2f} ({', '.join(f'{c} {p / 1e3:.2f}' for c, p in zip(SHAPES, at7))} kPa)")
     statement("The bottom pressures of all shapes merge near 7 ms (figure 4)", SHAPES, merge)
 
     def spin_lowers():
