@@ -15,8 +15,9 @@ The study file (NAME.study.xml) is a Teuchos XML ParameterList (examples/cylinde
 Every case runs `plunge run SCENE --output DIR/cases/NAME --set ...` with OMP_NUM_THREADS set so
 that the jobs share the machine's cores (the pressure solve is serial: N one-thread cases at once
 use N cores best). A case that finished (ok or failed) is skipped when the study runs again with
-the same command (kept in cases/NAME/study_case.json; --retry-failed runs the failed ones again,
---force all); an interrupted one continues from its last checkpoint (every case writes one every
+the same command (kept in cases/NAME/study_case.json: a case is known by its command, so after
+editing a scene file run it again with --force --only NAME; --retry-failed runs the failed ones
+again); an interrupted one continues from its last checkpoint (every case writes one every
 200 steps). A case that fails is reported in the summary with its message while the
 others go on. Progress: one line per running case every 20 s (simulated time, %, ETA).
 

@@ -9,8 +9,10 @@ Conventions: the undisturbed surface is Output/Cavity/Surface Level; t = 0 is fi
 body starts touching the surface); penetration = how far the body has moved down since then.
 
 Seal (cavity.csv, core/Cavity.hpp): the first measurement at which the body no longer touches the
-atmosphere and carries a closed air bubble of at least SEAL_FRACTION of its own area: the cavity
-walls have met. Its point is the highest cell of that bubble; its depth is measured below the
+atmosphere and carries a closed air bubble of at least SEAL_FRACTION of its own area, and stays off
+the atmosphere in at least SEAL_PERSISTENCE of the measurements of the next SEAL_WINDOW seconds: the
+cavity walls have met (spray crossing the cavity bridges it for a measurement or two and opens
+again; that is not a seal). Its point is the highest cell of that bubble; its depth is measured below the
 undisturbed surface (negative: above it).
 
 Seal type (the vocabulary of the paper's introduction; Aristoff & Bush 2009, J. Fluid Mech. 619;
@@ -50,6 +52,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import validation_common as vc  # noqa: E402
 
 SEAL_FRACTION = 0.05
+SEAL_WINDOW, SEAL_PERSISTENCE = 0.003, 0.8
 SEPARATION_FRACTION = 0.05
 FIXED_TIMES = (0.005, 0.01, 0.02, 0.04)  # s: penetration and velocity reported at these
 
@@ -167,7 +170,14 @@ def analyse(out_dir):
 
     # Seal: the body detached from the atmosphere with an air bubble on it.
     area = s["area"]
-    sealed = (cav["connected"] < 0.5) & (cav["attached_volume"] > SEAL_FRACTION * area) & (cav["time"] > 0)
+    off = cav["connected"] < 0.5
+    candidate = off & (cav["attached_volume"] > SEAL_FRACTION * area) & (cav["time"] > 0)
+    sealed = np.zeros_like(candidate)
+    for i in np.where(candidate)[0]:
+        window = (cav["time"] >= cav["time"][i]) & (cav["time"] <= cav["time"][i] + SEAL_WINDOW)
+        if cav["time"][i] + SEAL_WINDOW <= cav["time"][-1] and off[window].mean() >= SEAL_PERSISTENCE:
+            sealed[i] = True
+            break
     if sealed.any():
         i = int(np.argmax(sealed))
         ts = float(cav["time"][i])

@@ -51,8 +51,9 @@
     <Parameter name="Modules" type="string" value="Body Force, Viscosity, Free Surface, Pressure Projection, Walls, Shifting"/>
   </ParameterList>
   <ParameterList name="Time Stepping">
-    <!-- The circle seals near 0.1 s; the post-seal jet follows. -->
-    <Parameter name="End Time" type="double" value="0.15"/>
+    <!-- The circle seals near 0.1 s; the water above the seal reaches the surface (the post-seal
+         jet) after 0.15 s. -->
+    <Parameter name="End Time" type="double" value="0.25"/>
     <Parameter name="Mode" type="string" value="Adaptive"/>
     <Parameter name="CFL Factor" type="double" value="0.2"/>
     <Parameter name="Maximum Time Step" type="double" value="1.0e-4"/>
