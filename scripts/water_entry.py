@@ -8,12 +8,12 @@ own:
 Conventions: the undisturbed surface is Output/Cavity/Surface Level; t = 0 is first contact (the
 body starts touching the surface); penetration = how far the body has moved down since then.
 
-Seal (cavity.csv, core/Cavity.hpp): the first measurement at which the body no longer touches the
-atmosphere and carries a closed air bubble of at least SEAL_FRACTION of its own area, and stays off
-the atmosphere in at least SEAL_PERSISTENCE of the measurements of the next SEAL_WINDOW seconds: the
-cavity walls have met (spray crossing the cavity bridges it for a measurement or two and opens
-again; that is not a seal). Its point is the highest cell of that bubble; its depth is measured below the
-undisturbed surface (negative: above it).
+Seal (cavity.csv, core/Cavity.hpp): the first measurement at which the body, after its cavity
+opened, no longer touches the atmosphere and stays off it in at least SEAL_PERSISTENCE of the
+measurements of the next SEAL_WINDOW seconds: the cavity walls have met (spray crossing the cavity
+bridges it for a measurement or two and opens again; that is not a seal). Its point is the highest
+cell of the air bubble the body carries down, or the body's top where no bubble is left (the walls
+met on the body); its depth is measured below the undisturbed surface (negative: above it).
 
 Seal type (the vocabulary of the paper's introduction; Aristoff & Bush 2009, J. Fluid Mech. 619;
 Truscott et al. 2014, Annu. Rev. Fluid Mech. 46), from where the cavity closed, with h_s the seal
@@ -51,7 +51,6 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import validation_common as vc  # noqa: E402
 
-SEAL_FRACTION = 0.05
 SEAL_WINDOW, SEAL_PERSISTENCE = 0.003, 0.8
 SEPARATION_FRACTION = 0.05
 FIXED_TIMES = (0.005, 0.01, 0.02, 0.04)  # s: penetration and velocity reported at these
@@ -171,7 +170,8 @@ def analyse(out_dir):
     # Seal: the body detached from the atmosphere with an air bubble on it.
     area = s["area"]
     off = cav["connected"] < 0.5
-    candidate = off & (cav["attached_volume"] > SEAL_FRACTION * area) & (cav["time"] > 0)
+    opened = np.maximum.accumulate(~off)  # the body has touched the atmosphere below the surface
+    candidate = off & opened & (cav["time"] > 0)
     sealed = np.zeros_like(candidate)
     for i in np.where(candidate)[0]:
         window = (cav["time"] >= cav["time"][i]) & (cav["time"] <= cav["time"][i] + SEAL_WINDOW)
@@ -182,9 +182,12 @@ def analyse(out_dir):
         i = int(np.argmax(sealed))
         ts = float(cav["time"][i])
         m["seal_time"] = ts
-        m["seal_x"] = float(cav["seal_x"][i])
-        m["seal_depth"] = s["surface"] - float(cav["seal_y"][i])
         top = s["surface"] - (at(ts, t, body["y"]) + s["semi_axes"][1])
+        if cav["attached_volume"][i] > 0:
+            m["seal_x"] = float(cav["seal_x"][i])
+            m["seal_depth"] = s["surface"] - float(cav["seal_y"][i])
+        else:
+            m["seal_x"], m["seal_depth"] = at(ts, t, body["x"]), top
         m["body_top_depth_at_seal"] = top
         speed = abs(at(ts, t, body["vy"]))
         m["seal_type"] = seal_type(m["seal_depth"], top, speed, s["g"], s["D"])
