@@ -114,7 +114,8 @@ def main():
         cols = [("case", "case", ""), ("peak_pressure", "peak p [kPa]", 1e-3), ("t_peak", "at [ms]", 1e3),
                 ("penetration_20ms", "pen. 20 ms [D]", "D"), ("vy_20ms", "vy 20 ms [m/s]", 1),
                 ("seal_time", "seal [ms]", 1e3), ("seal_depth", "seal depth [D]", "D"), ("seal_type", "type", ""),
-                ("transferred_at_seal", "to fluid at seal / KE0", "KE0"), ("run_time_s", "run [s]", 1)]
+                ("transferred_at_seal", "to fluid at seal / KE0", "KE0"), ("t_end", "end [ms]", 1e3),
+                ("run_time_s", "run [s]", 1)]
         with open(a.table, "w") as f:
             f.write("| " + " | ".join(c[1] for c in cols) + " |\n|" + "---|" * len(cols) + "\n")
             for name, r in rows.items():
