@@ -1,5 +1,5 @@
 <!-- The circle in a tank 12 D wide and 10 D deep (base.xml: 8 D x 8 D): the tank is large enough
-     when the two give the same entry (convergence.study.xml runs both at D / dx = 20). -->
+     when the two give the same entry (convergence.study.xml runs it at D / dx = 20; README). -->
 <ParameterList name="Scene">
   <Parameter name="Include" type="string" value="base.xml"/>
   <Parameter name="Name" type="string" value="tank_wide"/>
