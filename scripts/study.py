@@ -361,22 +361,25 @@ def main():
             print(f"{n}: {os.path.relpath(sc)} " + " ".join(f"--set '{v}'" for v in common + s))
         print(f"{a.study}: {len(specs)} cases, output {out}")
         return 0
-    if a.only:
-        wanted = a.only.split(",")
-        unknown = [w for w in wanted if w not in [s[0] for s in specs]]
-        if unknown:
-            raise StudyError(f"--only: unknown case(s) {', '.join(unknown)}; the study has {', '.join(s[0] for s in specs)}")
-        specs = [s for s in specs if s[0] in wanted]
+    wanted = a.only.split(",") if a.only else [s[0] for s in specs]
+    unknown = [w for w in wanted if w not in [s[0] for s in specs]]
+    if unknown:
+        raise StudyError(f"--only: unknown case(s) {', '.join(unknown)}; the study has {', '.join(s[0] for s in specs)}")
     if not os.path.isfile(a.plunge):
         raise StudyError(f"{a.plunge}: no plunge binary (build it, or give --plunge)")
     sets_all = common + a.set + [f"Output/Checkpoint Every Steps={CHECKPOINT_EVERY}"]
-    cases = [Case(n, sc, sets_all + s, os.path.abspath(out), a.plunge) for n, sc, s in specs]
+    every = [Case(n, sc, sets_all + s, os.path.abspath(out), a.plunge) for n, sc, s in specs]
+    for c in every:
+        c.finished()  # the status of what has run (the summary holds every case of the study)
+    cases = [c for c in every if c.name in wanted]  # those this invocation runs
     cores = os.cpu_count() or 1
     jobs = a.jobs or cores
     for c in cases:
-        if a.force and not a.analyse_only and os.path.isdir(c.dir):
-            shutil.rmtree(c.dir)  # from scratch: no skip, no resume
-        elif c.finished():
+        if a.force and not a.analyse_only:
+            if os.path.isdir(c.dir):
+                shutil.rmtree(c.dir)  # from scratch: no skip, no resume
+            c.status, c.error = "pending", ""
+        elif c.status != "pending":
             if c.status == "failed" and a.retry_failed and not a.analyse_only:
                 shutil.rmtree(c.dir)
                 c.status, c.error = "pending", ""
@@ -402,7 +405,7 @@ def main():
             return 130
 
     results, rows = {}, []
-    for c in cases:
+    for c in every:
         row = {"case": c.name, "status": c.status, "error": c.error, "run_time_s": c.wall_s}
         if c.status == "ok":
             try:
