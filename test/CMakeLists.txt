@@ -102,17 +102,19 @@ set(PLUNGE_SMALL_TANK --set "Domain/Upper Corner={0.5, 0.6}" --set "Geometry/Blo
 foreach(variant hexagonal square)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/verify-small-tank-${variant})
   set(extra "")
-  if(variant STREQUAL square)
+  set(wrap "")
+  if(variant STREQUAL square)  # must miss its speed target: its output is matched, with the exit status
     set(extra --set "Geometry/Lattice=Square" --set "Kernel/Type=Wendland C2")
+    set(wrap sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh)
   endif()
   add_test(NAME verify:small-tank-${variant}
-    COMMAND sh -c "\"$0\" \"$@\" > ${dir}.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/compare.py ${dir} --plot ${dir}.png"
+    COMMAND ${wrap} sh -c "\"$0\" \"$@\" > ${dir}.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/compare.py ${dir} --plot ${dir}.png"
             $<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/scene.xml --output ${dir}
             ${PLUNGE_SMALL_TANK} ${extra})
   set_tests_properties(verify:small-tank-${variant} PROPERTIES LABELS verification TIMEOUT 600)
 endforeach()
 set_tests_properties(verify:small-tank-square PROPERTIES
-  PASS_REGULAR_EXPRESSION "FAIL  max speed over the run")
+  PASS_REGULAR_EXPRESSION "FAIL  max speed over the run.*exit status 1")
 add_test(NAME check:hexagonal-lattice-3d-fails
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> check ${CMAKE_CURRENT_SOURCE_DIR}/data/tank3d.xml --set "Geometry/Lattice=Hexagonal")
 set_tests_properties(check:hexagonal-lattice-3d-fails PROPERTIES LABELS params
@@ -174,10 +176,11 @@ foreach(signal INT TERM)
     set(status 143)
   endif()
   add_test(NAME run:dam_break-SIG${signal}
-    COMMAND sh ${CMAKE_CURRENT_BINARY_DIR}/signal-restart.sh $<TARGET_FILE:plunge> ${PLUNGE_RESTART_SCENE}
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh sh ${CMAKE_CURRENT_BINARY_DIR}/signal-restart.sh
+            $<TARGET_FILE:plunge> ${PLUNGE_RESTART_SCENE}
             ${CMAKE_CURRENT_BINARY_DIR}/run-dam_break-sig${signal} ${signal} ${status})
   set_tests_properties(run:dam_break-SIG${signal} PROPERTIES LABELS regression TIMEOUT 300
-    PASS_REGULAR_EXPRESSION "run finished: 5 steps" FAIL_REGULAR_EXPRESSION "FAIL:")
+    PASS_REGULAR_EXPRESSION "run finished: 5 steps.*exit status 0" FAIL_REGULAR_EXPRESSION "FAIL:")
 endforeach()
 
 # ParaView opens the XDMF series and reads the arrays (only where Debian's pvpython is installed).
