@@ -81,10 +81,12 @@ CavityMeasure<Dim> measureCavity(const ParticleSet<Dim>& ps, const CavitySetting
     }
   // Connected components of the air cells (face neighbours), breadth first.
   std::vector<int> label(total, -1);
-  std::vector<long> queue;
+  std::vector<long> queue;  // the cells of the component being labelled
   const double cellVolume = std::pow(s.cell, Dim);
-  // What each boundary face adds: (wet radius - spacing / 2) x the face's area.
-  const double faceVolume = s.spacing > 0 ? (s.wetRadius - 0.5 * s.spacing) * std::pow(s.cell, Dim - 1) : 0.0;
+  // The boundary correction: each air boundary lies (wet radius - spacing / 2) beyond the cells, so
+  // each boundary face adds that times the face's area.
+  const double shift = s.spacing > 0 ? s.wetRadius - 0.5 * s.spacing : 0.0;
+  const double faceVolume = shift * std::pow(s.cell, Dim - 1);
   long bestAttached = 0;
   std::vector<long> widthLo(n[V], -1), widthHi(n[V], -1);
   std::vector<unsigned char> atmosphereCell(total, 0);
@@ -93,14 +95,12 @@ CavityMeasure<Dim> measureCavity(const ParticleSet<Dim>& ps, const CavitySetting
     const int id = static_cast<int>(start);
     queue.assign(1, start);
     label[start] = id;
-    bool atmosphere = false, touchesBody = false;
-    long count = 0, top = start, faces = 0, facesBelow = 0;  // faces towards wet or solid cells
-    std::vector<long> cells;
+    bool atmosphere = false, touchesBody = false, touchesBodyBelow = false;
+    long top = start, faces = 0, facesBelow = 0;  // faces towards wet or solid cells
     for (std::size_t q = 0; q < queue.size(); ++q) {
       const long c = queue[q];
-      cells.push_back(c);
-      ++count;
       const long iv = (c / stride[V]) % n[V];
+      const bool below = centreOf(c, V) < s.surfaceLevel;
       if (iv == n[V] - 1) atmosphere = true;
       if (iv > (top / stride[V]) % n[V]) top = c;
       for (int d = 0; d < Dim; ++d) {
@@ -108,10 +108,13 @@ CavityMeasure<Dim> measureCavity(const ParticleSet<Dim>& ps, const CavitySetting
         for (int side = -1; side <= 1; side += 2) {
           if ((side < 0 && id_ == 0) || (side > 0 && id_ == n[d] - 1)) continue;
           const long nb = c + side * stride[d];
-          if (grid[nb] == Body) touchesBody = true;
+          if (grid[nb] == Body) {
+            touchesBody = true;
+            touchesBodyBelow = touchesBodyBelow || below;
+          }
           if (grid[nb] != Air) {
             ++faces;
-            if (centreOf(c, V) < s.surfaceLevel) ++facesBelow;
+            if (below) ++facesBelow;
           }
           if (grid[nb] != Air || label[nb] >= 0) continue;
           label[nb] = id;
@@ -119,24 +122,18 @@ CavityMeasure<Dim> measureCavity(const ParticleSet<Dim>& ps, const CavitySetting
         }
       }
     }
+    const long count = static_cast<long>(queue.size());
     if (atmosphere) {
       m.openVolume += facesBelow * faceVolume;
-      for (const long c : cells) atmosphereCell[c] = 1;
-      for (const long c : cells) {
+      m.connected = m.connected || touchesBodyBelow;  // the body touches the atmosphere below the surface
+      for (const long c : queue) {
+        atmosphereCell[c] = 1;
         if (centreOf(c, V) >= s.surfaceLevel) continue;
         m.openVolume += cellVolume;
         const long iv = (c / stride[V]) % n[V], ix = (c / stride[0]) % n[0];
         widthLo[iv] = widthLo[iv] < 0 ? ix : std::min(widthLo[iv], ix);
         widthHi[iv] = std::max(widthHi[iv], ix);
         m.bottom = std::max(m.bottom, s.surfaceLevel - centreOf(c, V));
-        if (!m.connected && touchesBody) {
-          for (int d = 0; d < Dim && !m.connected; ++d)
-            for (int side = -1; side <= 1; side += 2) {
-              const long id_ = (c / stride[d]) % n[d];
-              if ((side < 0 && id_ == 0) || (side > 0 && id_ == n[d] - 1)) continue;
-              if (grid[c + side * stride[d]] == Body) m.connected = true;
-            }
-        }
       }
       continue;
     }
@@ -150,7 +147,6 @@ CavityMeasure<Dim> measureCavity(const ParticleSet<Dim>& ps, const CavitySetting
       for (int d = 0; d < Dim; ++d) m.sealPoint[d] = centreOf(top, d);
     }
   }
-  const double shift = s.spacing > 0 ? s.wetRadius - 0.5 * s.spacing : 0.0;  // the boundary correction
   // The axis level: up the body's vertical axis from its highest cell there to the first atmosphere cell.
   {
     long column = 0;

@@ -47,18 +47,17 @@ Lattice sceneLattice(const ParameterList& scene) {
 
 template <int Dim>
 ParticleSet<Dim> buildSceneParticles(const ParameterList& scene, const Lattice& lattice) {
-  return buildSceneParticles<Dim>(scene, lattice, bodySpecs<Dim>(scene));
+  return buildSceneParticles<Dim>(scene, lattice, sceneWalls<Dim>(scene), bodySpecs<Dim>(scene));
 }
 
 template <int Dim>
 ParticleSet<Dim> buildSceneParticles(const ParameterList& scene, const Lattice& lattice,
-                                     const std::vector<BodySpec<Dim>>& bodies) {
+                                     const std::vector<Wall<Dim>>& walls, const std::vector<BodySpec<Dim>>& bodies) {
   const double volume = lattice.cellVolume<Dim>();
   const double rho = scene.sublist("Fluid").get<double>("Density");
   const auto& blocks = scene.sublist("Geometry").sublist("Blocks");
   ParticleBuilder<Dim> builder;
-  const std::vector<Wall<Dim>> walls = sceneWalls<Dim>(scene);  // in block order
-  std::size_t nextWall = 0;
+  std::size_t nextWall = 0;  // walls are in block order
   // The fluid fills its block where it is inside a wall's container (if the scene has walls), not in
   // another wall's layers, and not inside a body's shape.
   auto solidFree = [&](std::vector<Vec<Dim>> pts) {
@@ -183,7 +182,7 @@ Simulation<Dim>::Simulation(const ParameterList& scene) : scene_(scene) {
   const Lattice lattice = sceneLattice(scene);
   walls_ = sceneWalls<Dim>(scene);
   std::vector<BodySpec<Dim>> specs = bodySpecs<Dim>(scene);
-  ps_ = buildSceneParticles<Dim>(scene, lattice, specs);
+  ps_ = buildSceneParticles<Dim>(scene, lattice, walls_, specs);
   if (ps_.count(ParticleKind::Fluid) == 0) throw std::invalid_argument("the scene has no fluid particles");
   bodies_ = RigidBodies<Dim>(std::move(specs), ps_, dx_, gravity_);
   const auto& rb = scene.sublist("Rigid Bodies");
@@ -428,7 +427,9 @@ template class Simulation<2>;
 template class Simulation<3>;
 template ParticleSet<2> buildSceneParticles<2>(const ParameterList&, const Lattice&);
 template ParticleSet<3> buildSceneParticles<3>(const ParameterList&, const Lattice&);
-template ParticleSet<2> buildSceneParticles<2>(const ParameterList&, const Lattice&, const std::vector<BodySpec<2>>&);
-template ParticleSet<3> buildSceneParticles<3>(const ParameterList&, const Lattice&, const std::vector<BodySpec<3>>&);
+template ParticleSet<2> buildSceneParticles<2>(const ParameterList&, const Lattice&, const std::vector<Wall<2>>&,
+                                               const std::vector<BodySpec<2>>&);
+template ParticleSet<3> buildSceneParticles<3>(const ParameterList&, const Lattice&, const std::vector<Wall<3>>&,
+                                               const std::vector<BodySpec<3>>&);
 
 }  // namespace plunge

@@ -99,10 +99,11 @@ Lattice sceneLattice(const Teuchos::ParameterList& scene);
 // Builds the particles of the scene's Geometry/Blocks on its lattice (exposed for tests and tools).
 template <int Dim>
 ParticleSet<Dim> buildSceneParticles(const Teuchos::ParameterList& scene, const Lattice& lattice);
-// The same with the scene's bodies already read (bodySpecs): fluid inside them is left out and their
-// particles follow the fluid and walls, body index = position in `bodies`.
+// The same with the scene's walls (sceneWalls) and bodies (bodySpecs) already read: the fluid is
+// clipped to the walls' containers and left out of the bodies; the bodies' particles follow the fluid
+// and walls, body index = position in `bodies`.
 template <int Dim>
 ParticleSet<Dim> buildSceneParticles(const Teuchos::ParameterList& scene, const Lattice& lattice,
-                                     const std::vector<BodySpec<Dim>>& bodies);
+                                     const std::vector<Wall<Dim>>& walls, const std::vector<BodySpec<Dim>>& bodies);
 
 }  // namespace plunge

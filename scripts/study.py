@@ -29,7 +29,6 @@ transferred at the seal, run time), figures/QUANTITY.png (one curve per case), f
 import argparse
 import csv
 import json
-import math
 import os
 import shutil
 import signal
@@ -229,7 +228,7 @@ def run_cases(cases, jobs, cores, threads_per_case=0):
 # first 20 ms with a log scale (the impact's decay), as figures/[GROUP_]FILE_early.png.
 ZOOMED = ("probe_pressure", "deceleration", "drag")
 QUANTITIES = [
-    ("probe_pressure", "p_probe", "time", "bottom (probe) pressure [kPa]", 1e-3),
+    ("probe_pressure", "p_probe_mean", "time", "bottom (probe) pressure, 0.2 ms mean [kPa]", 1e-3),
     ("penetration", "penetration", "time", "penetration / D", None),
     ("vertical_velocity", "vy", "time", "vertical velocity [m/s]", 1.0),
     ("deceleration", "deceleration", "time", "fluid force / (M g)", 1.0),
@@ -262,11 +261,7 @@ def comparison_plots(results, fig_dir, groups):
                 norm = m["D"] if key in ("penetration", "splash", "axis_level") else m["area"]
             else:
                 norm = 1.0 / scale
-            y = h[key] / norm
-            if key == "p_probe":  # one sample per step: smooth the step-to-step noise over 0.2 ms
-                dt = np.median(np.diff(h[tkey])) if len(h[tkey]) > 1 else 1.0
-                y = water_entry.smooth(y, max(1, int(round(2e-4 / dt)) | 1))
-            ax.plot(h[tkey] * 1e3, y, label=name, lw=1.2)
+            ax.plot(h[tkey] * 1e3, h[key] / norm, label=name, lw=1.2)
         ax.set_xlabel("t [ms]")
         ax.set_ylabel(label)
         if fname.endswith("_early"):

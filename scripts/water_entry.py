@@ -99,6 +99,12 @@ def smooth(values, n):
     return np.convolve(padded, k, mode="valid")
 
 
+def time_mean(values, times, window):
+    """Running mean over about `window` seconds of a series sampled once per step."""
+    dt = np.median(np.diff(times)) if len(times) > 1 else window
+    return smooth(values, max(1, int(round(window / dt))) | 1)
+
+
 def at(t, times, values):
     """values at time t (linear interpolation), NaN outside the run."""
     if len(times) == 0 or t < times[0] or t > times[-1]:
@@ -139,6 +145,7 @@ def analyse(out_dir):
         "vy": body["vy"],
         "omega": body["wz"],
         "p_probe": body["p_probe"],
+        "p_probe_mean": time_mean(body["p_probe"], t, 2e-4),  # for plots and fixed-time values
         "drag": body["fy"],  # the fluid's vertical force on the body [N/m]
         "deceleration": (body["fy"] / mass) / s["g"],  # upward acceleration by the fluid, in g
         "ke_body": body["ke_trans"] + body["ke_rot"],
@@ -158,10 +165,8 @@ def analyse(out_dir):
     m["peak_pressure"], m["t_peak"] = float(h["p_probe"][ip]), float(t[ip])
     # The probe pressure peaks at the first step (the impact singularity of potential theory: its
     # value there depends on dt and dx), so it is also reported at fixed times, averaged over 0.2 ms.
-    dt = np.median(np.diff(t)) if len(t) > 1 else 1.0
-    p_mean = smooth(h["p_probe"], max(1, int(round(2e-4 / dt)) | 1))
     for tf in (0.001, 0.005):
-        m[f"p_{tf * 1e3:g}ms"] = at(tf, t, p_mean)
+        m[f"p_{tf * 1e3:g}ms"] = at(tf, t, h["p_probe_mean"])
     for tf in FIXED_TIMES:
         m[f"penetration_{tf * 1e3:g}ms"] = at(tf, t, h["penetration"])
         m[f"vy_{tf * 1e3:g}ms"] = at(tf, t, h["vy"])

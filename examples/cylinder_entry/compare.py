@@ -40,13 +40,10 @@ def main():
 
     def at(name, key, t, tkey="time"):
         h = runs[name][0]
-        return float(np.interp(t, h[tkey], h[key]))
+        return water_entry.at(t, h[tkey], h[key])
 
     def smooth_p(name, t):
-        h = runs[name][0]
-        dt = np.median(np.diff(h["time"]))
-        p = water_entry.smooth(h["p_probe"], max(1, int(round(2e-4 / dt)) | 1))
-        return float(np.interp(t, h["time"], p))
+        return at(name, "p_probe_mean", t)
 
     def ar05_slower():
         ke = {c: at(c, "ke_body", 0.005) / runs[c][1]["ke0"] for c in SHAPES}
