@@ -17,6 +17,7 @@ using HostView = Kokkos::View<T, Kokkos::LayoutRight, Kokkos::HostSpace>;
 
 using ScalarView = HostView<double*>;
 using IntView = HostView<int*>;
+using OffsetView = HostView<std::size_t*>;  // CSR row offsets
 using GlobalIdView = HostView<GlobalId*>;
 template <int Dim>
 using VectorView = HostView<double* [Dim]>;

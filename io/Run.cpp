@@ -137,7 +137,7 @@ std::ofstream openStepCsv(const fs::path& file, const std::string& header, bool 
 
 const char* const kDiagnosticsHeader =
     "step,time,dt,ppe_iterations,ppe_residual,max_speed,fluid_ke,fluid_pe,volume,"
-    "t_neighbours,t_assembly,t_precond,t_solve,t_other,body_ke,body_pe,total_energy";
+    "t_neighbours,t_predictor,t_assembly,t_matrix,t_precond,t_solve,t_other,body_ke,body_pe,total_energy";
 
 // bodies.csv: one row per body per step, from step 0 (the start). In 2D z, vz, wx, wy, fz, tx, ty are 0 and forces,
 // torques and energies are per metre of depth; p_probe is the lowest surface point's probe,
@@ -339,13 +339,16 @@ int run(const SceneInput& scene, const RunOptions& options) {
       const StepDiagnostics d = sim.diagnostics();
       csv << d.step << ',' << d.time << ',' << d.dt << ',' << d.ppeIterations << ',' << d.ppeResidual << ','
           << d.maxSpeed << ',' << d.fluidKE << ',' << d.fluidPE << ',' << d.volume << ',' << d.timings.neighbours
-          << ',' << d.timings.assembly << ',' << d.timings.precond << ',' << d.timings.solve << ','
+          << ',' << d.timings.predictor << ',' << d.timings.assembly << ',' << d.timings.matrix << ','
+          << d.timings.precond << ',' << d.timings.solve << ','
           << d.timings.other << ',' << d.bodyKE << ',' << d.bodyPE << ',' << d.fluidKE + d.fluidPE + d.bodyKE + d.bodyPE
           << '\n';
       if (bodiesCsv.is_open()) writeBodyRows(bodiesCsv, sim);
       if (cavityCsv.is_open() && cavity.due(sim.stepCount())) cavity.writeRow(cavityCsv, sim);
       total.neighbours += d.timings.neighbours;
+      total.predictor += d.timings.predictor;
       total.assembly += d.timings.assembly;
+      total.matrix += d.timings.matrix;
       total.precond += d.timings.precond;
       total.solve += d.timings.solve;
       total.other += d.timings.other;
@@ -380,7 +383,7 @@ int run(const SceneInput& scene, const RunOptions& options) {
   if (!stoppedBy) writeParticles(dir, sim, fields, series);  // always the final state
   const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
 
-  const double sum = total.neighbours + total.assembly + total.precond + total.solve + total.other;
+  const double sum = total.total();
   auto row = [&](const char* name, double t) {
     std::cout << "  " << std::left << std::setw(22) << name << std::right << std::fixed << std::setprecision(3)
               << std::setw(10) << t << " s " << std::setw(6) << std::setprecision(1)
@@ -394,7 +397,9 @@ int run(const SceneInput& scene, const RunOptions& options) {
             << (wall > 0 ? double(steps) * ps.size() / wall / omp_get_max_threads() : 0.0)
             << " particle-steps/s per thread)\n" << std::defaultfloat;
   row("neighbour search", total.neighbours);
+  row("predictor (forces)", total.predictor);
   row("PPE assembly", total.assembly);
+  row("PPE matrix (Tpetra)", total.matrix);
   row("preconditioner", total.precond);
   row("Krylov solve", total.solve);
   row("other", total.other);

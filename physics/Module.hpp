@@ -26,8 +26,13 @@ enum class Stage {
   PostStep,          // after r^{n+1}: shifting, boundary checks
 };
 
+// Wall seconds of one step by phase: neighbour search, the predictor modules (body force,
+// viscosity), the PPE's assembly (right-hand side, surface rows, values), its Tpetra matrix, the
+// preconditioner's set-up, the Krylov solve, and the rest (velocity correction, shifting, bodies,
+// checks).
 struct StepTimings {
-  double neighbours = 0, assembly = 0, precond = 0, solve = 0, other = 0;
+  double neighbours = 0, predictor = 0, assembly = 0, matrix = 0, precond = 0, solve = 0, other = 0;
+  double total() const { return neighbours + predictor + assembly + matrix + precond + solve + other; }
 };
 
 // Everything a module sees during one step.

@@ -4,32 +4,40 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 namespace plunge {
 
 void buildPressureGraph(const NeighbourList& list, PressureSystem& sys) {
   const std::size_t n = list.rows();
-  sys.rowPtr = IntView("pressure rowPtr", n + 1);
-  for (std::size_t a = 0; a < n; ++a) sys.rowPtr(a + 1) = sys.rowPtr(a) + list.count(a) + 1;
-  sys.cols = IntView(Kokkos::view_alloc("pressure cols", Kokkos::WithoutInitializing), sys.rowPtr(n));
-  sys.values = ScalarView("pressure values", sys.rowPtr(n));
-  if (sys.rhs.extent(0) != n) sys.rhs = ScalarView("pressure rhs", n);
+  OffsetView rowPtr(Kokkos::view_alloc("pressure rowPtr", Kokkos::WithoutInitializing), n + 1);
+  rowPtr(0) = 0;
+  for (std::size_t a = 0; a < n; ++a) rowPtr(a + 1) = rowPtr(a) + list.count(a) + 1;
+  IntView cols(Kokkos::view_alloc("pressure cols", Kokkos::WithoutInitializing), rowPtr(n));
   const int* nbr = list.indices.data();
-  int* cols = sys.cols.data();
-  const int* rowPtr = sys.rowPtr.data();
+  int* col = cols.data();
+  const std::size_t* ptr = rowPtr.data();
   const int* offsets = list.offsets.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
     // Neighbours are sorted: insert a at its place.
-    int k = rowPtr[a];
+    std::size_t k = ptr[a];
     bool placed = false;
     for (int j = offsets[a]; j < offsets[a + 1]; ++j) {
-      if (!placed && nbr[j] > static_cast<int>(a)) { cols[k++] = static_cast<int>(a); placed = true; }
-      cols[k++] = nbr[j];
+      if (!placed && nbr[j] > static_cast<int>(a)) { col[k++] = static_cast<int>(a); placed = true; }
+      col[k++] = nbr[j];
     }
-    if (!placed) cols[k++] = static_cast<int>(a);
+    if (!placed) col[k++] = static_cast<int>(a);
   }
+  if (sys.rhs.extent(0) != n) sys.rhs = ScalarView("pressure rhs", n);
+  const bool unchanged = sys.rowPtr.extent(0) == n + 1 && sys.cols.extent(0) == cols.extent(0) &&
+                         std::memcmp(sys.rowPtr.data(), ptr, (n + 1) * sizeof(std::size_t)) == 0 &&
+                         std::memcmp(sys.cols.data(), col, cols.extent(0) * sizeof(int)) == 0;
+  if (unchanged) return;
+  sys.rowPtr = rowPtr;
+  sys.cols = cols;
+  sys.values = ScalarView(Kokkos::view_alloc("pressure values", Kokkos::WithoutInitializing), cols.extent(0));
 }
 
 template <int Dim>
@@ -41,14 +49,14 @@ void assemblePressureMatrix(const Neighbourhood<Dim>& nb, const std::vector<Surf
   if (sys.rows() != n || surface.size() != n)
     throw std::logic_error("pressure system: graph or surface rows do not match the neighbour list");
   const double eta2 = std::pow(etaOverH * nb.kernel.h(), 2);
-  const int* rowPtr = sys.rowPtr.data();
+  const std::size_t* rowPtr = sys.rowPtr.data();
   const int* cols = sys.cols.data();
   double* val = sys.values.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
-    const int begin = rowPtr[a], end = rowPtr[a + 1];
-    int diag = begin;
-    int k = begin;
+    const std::size_t begin = rowPtr[a], end = rowPtr[a + 1];
+    std::size_t diag = begin;
+    std::size_t k = begin;
     double diagSum = 0.0;
     const bool dirichlet = surface[a] == SurfaceRow::Dirichlet;
     const bool extrapolated = surface[a] == SurfaceRow::Extrapolated;
@@ -77,7 +85,7 @@ void assemblePressureMatrix(const Neighbourhood<Dim>& nb, const std::vector<Surf
       case SurfaceRow::Corrected: val[diag] = -2.0 / ps.rho(a) * fullSupportK; break;
       case SurfaceRow::Dirichlet: val[diag] = 1.0; break;
       case SurfaceRow::Extrapolated:
-        for (int e = begin; e < end; ++e) val[e] = e == diag ? 1.0 : val[e] / wsum;
+        for (std::size_t e = begin; e < end; ++e) val[e] = e == diag ? 1.0 : val[e] / wsum;
         break;
       case SurfaceRow::Augmented: val[diag] = diagSum - 2.0 / ps.rho(a) * (missing ? (*missing)[a] : 0.0); break;
     }

@@ -16,7 +16,7 @@
 namespace plunge {
 
 struct PressureSystem {
-  IntView rowPtr;      // nRows + 1
+  OffsetView rowPtr;   // nRows + 1 (64-bit: the entry count passes 2^31 near 2e7 rows in 3D)
   IntView cols;        // sorted per row, the diagonal included
   ScalarView values;
   ScalarView rhs;
@@ -24,7 +24,9 @@ struct PressureSystem {
   std::size_t rows() const { return rowPtr.extent(0) == 0 ? 0 : rowPtr.extent(0) - 1; }
 };
 
-// Graph: row a holds a and its neighbours, sorted.
+// Graph: row a holds a and its neighbours, sorted. New views only where the structure changed
+// (a matrix built on the old views keeps them); an unchanged graph keeps its views, so the solver
+// knows it by their addresses and the values assembled into them are its matrix's values.
 void buildPressureGraph(const NeighbourList& list, PressureSystem& sys);
 
 // Values of A from the current positions. `surface` comes from FreeSurfaceCondition::classify:

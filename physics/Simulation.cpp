@@ -356,8 +356,10 @@ void Simulation<Dim>::step() {
     search_->build(ps_, list_);
     ctx.timings.neighbours += since(t0);
 
+    t0 = std::chrono::steady_clock::now();
     for (auto& m : modules_)
       if (m->stage() == Stage::Predictor) m->apply(ctx);
+    ctx.timings.predictor += since(t0);
     if (passiveBodies_) bodies_.predictVelocity(ps_, ctx.bodyAcceleration, dt, settlingStep);
     for (auto& m : modules_)
       if (m->stage() == Stage::Projection) m->apply(ctx);

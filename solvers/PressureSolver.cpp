@@ -29,6 +29,7 @@ using Map = Tpetra::Map<LO, GO, NO>;
 using Matrix = Tpetra::CrsMatrix<SC, LO, GO, NO>;
 using RowMatrix = Tpetra::RowMatrix<SC, LO, GO, NO>;
 using MV = Tpetra::MultiVector<SC, LO, GO, NO>;
+using Import = Tpetra::Import<LO, GO, NO>;
 using OP = Tpetra::Operator<SC, LO, GO, NO>;
 using Ifpack2Prec = Ifpack2::Preconditioner<SC, LO, GO, NO>;
 using MueLuPrec = MueLu::TpetraOperator<SC, LO, GO, NO>;
@@ -125,60 +126,71 @@ void checkLinearSolverNames(const ParameterList& ls, const std::string& source) 
 struct PressureSolver::Impl {
   ParameterList params;
   RCP<const Teuchos::Comm<int>> comm = Tpetra::getDefaultComm();
-  // Cached for reuse while the graph is unchanged.
-  std::vector<int> rowPtr, cols;
+  // The maps are built for one set of global ids (rows: owned, columns: owned then ghosts) and
+  // kept while it is unchanged (particles added, removed or reordered build new ones).
+  std::vector<GO> mapGids;
+  RCP<const Map> rowMap, colMap;
+  RCP<const Import> importer;
+  // The matrix views the PressureSystem's arrays (no copy): a new graph is a new matrix on the same
+  // maps, values assembled into an unchanged graph are already the matrix's.
   RCP<Matrix> A;
   RCP<Ifpack2Prec> ifpack2;
-  RCP<MueLuPrec> muelu;
-  // Preconditioner Reuse: the last one set up, the matrix it was set up on, solves since.
+  RCP<MueLuPrec> muelu;  // its hierarchy is set up anew on each new matrix (the parameters read once)
+  // Preconditioner Reuse: the last one set up and the matrix it was set up on.
   RCP<OP> lastPrec;
   RCP<Matrix> precMatrix;
-  int solvesSinceSetUp = 0;
   RCP<BelosFactory> factory = rcp(new BelosFactory);
   RCP<Belos::SolverManager<SC, MV, OP>> belos;
 
-  bool sameGraph(const PressureSystem& sys) const {
-    const std::size_t nr = sys.rowPtr.extent(0), nc = sys.cols.extent(0);
-    return !A.is_null() && rowPtr.size() == nr && cols.size() == nc &&
-           std::memcmp(rowPtr.data(), sys.rowPtr.data(), nr * sizeof(int)) == 0 &&
-           std::memcmp(cols.data(), sys.cols.data(), nc * sizeof(int)) == 0;
+  // True when the maps were rebuilt.
+  bool updateMaps(const GlobalIdView& gid, std::size_t nRows, std::size_t nCols) {
+    if (!rowMap.is_null() && rowMap->getNodeNumElements() == nRows && mapGids.size() == nCols &&
+        std::memcmp(mapGids.data(), gid.data(), nCols * sizeof(GO)) == 0)
+      return false;
+    mapGids.assign(gid.data(), gid.data() + nCols);
+    const GO invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
+    rowMap = rcp(new Map(invalid, Teuchos::ArrayView<const GO>(mapGids.data(), nRows), 0, comm));
+    if (nCols == nRows) {
+      colMap = rowMap;
+      importer = Teuchos::null;
+    } else {
+      colMap = rcp(new Map(invalid, Teuchos::ArrayView<const GO>(mapGids.data(), nCols), 0, comm));
+      importer = rcp(new Import(rowMap, colMap));
+    }
+    A = Teuchos::null;
+    ifpack2 = Teuchos::null;
+    muelu = Teuchos::null;
+    lastPrec = Teuchos::null;
+    precMatrix = Teuchos::null;
+    return true;
   }
 
-  void buildMatrix(const PressureSystem& sys, const GlobalIdView& gid) {
-    const std::size_t n = sys.rows();
-    rowPtr.assign(sys.rowPtr.data(), sys.rowPtr.data() + n + 1);
-    cols.assign(sys.cols.data(), sys.cols.data() + sys.cols.extent(0));
-    int nCols = static_cast<int>(n);
-    for (int c : cols) nCols = std::max(nCols, c + 1);
-    const GO invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
-    auto rowMap = rcp(new Map(invalid, Teuchos::ArrayView<const GO>(gid.data(), n), 0, comm));
-    auto colMap = rcp(new Map(invalid, Teuchos::ArrayView<const GO>(gid.data(), nCols), 0, comm));
-    Teuchos::ArrayRCP<size_t> ptr(n + 1);
-    for (std::size_t i = 0; i <= n; ++i) ptr[i] = static_cast<size_t>(rowPtr[i]);
-    Teuchos::ArrayRCP<LO> ind(cols.size());
-    std::copy(cols.begin(), cols.end(), ind.begin());
-    Teuchos::ArrayRCP<SC> val(cols.size());
-    std::copy(sys.values.data(), sys.values.data() + cols.size(), val.begin());
-    A = rcp(new Matrix(rowMap, colMap, ptr, ind, val));
+  bool sameGraph(const PressureSystem& sys) const {
+    if (A.is_null()) return false;  // the matrix keeps its views alive: equal addresses, same graph
+    const auto graph = A->getLocalMatrixHost().graph;
+    return graph.row_map.data() == sys.rowPtr.data() && graph.entries.data() == sys.cols.data();
+  }
+
+  void buildMatrix(const PressureSystem& sys) {
+    using Local = Matrix::local_matrix_device_type;
+    const Local local("PPE", static_cast<LO>(sys.rows()), static_cast<LO>(colMap->getNodeNumElements()),
+                      sys.cols.extent(0), sys.values, sys.rowPtr, sys.cols);
+    A = rcp(new Matrix(local, rowMap, colMap, rowMap, rowMap, importer, Teuchos::null));
+  }
+
+  // Same graph: the values are the system's already, unless Tpetra made its own copy.
+  void refillValues(const PressureSystem& sys) {
+    A->resumeFill();
+    auto values = A->getLocalValuesView();
+    if (values.data() != sys.values.data()) Kokkos::deep_copy(values, sys.values);
     A->fillComplete(rowMap, rowMap);
   }
 
-  void refillValues(const PressureSystem& sys) {
-    A->resumeFill();
-    const std::size_t n = sys.rows();
-    for (std::size_t i = 0; i < n; ++i) {
-      const int b = rowPtr[i], e = rowPtr[i + 1];
-      A->replaceLocalValues(static_cast<LO>(i), Teuchos::ArrayView<const LO>(cols.data() + b, e - b),
-                            Teuchos::ArrayView<const SC>(sys.values.data() + b, e - b));
-    }
-    A->fillComplete(A->getRowMap(), A->getRowMap());
-  }
-
-  RCP<OP> preconditioner(bool reuseStructure) {
+  RCP<OP> preconditioner(bool sameMatrix) {
     const std::string package = params.get<std::string>("Preconditioner Package");
     ParameterList& pp = params.sublist("Preconditioner Parameters");
     if (package == "Ifpack2") {
-      if (!reuseStructure || ifpack2.is_null()) {
+      if (!sameMatrix || ifpack2.is_null()) {
         ifpack2 = Ifpack2::Factory::create<RowMatrix>(params.get<std::string>("Preconditioner Type"), A);
         ifpack2->setParameters(pp);
         ifpack2->initialize();  // symbolic set-up, once per graph
@@ -187,12 +199,13 @@ struct PressureSolver::Impl {
       return ifpack2;
     }
     if (package == "MueLu") {
-      RCP<OP> Aop = A;
-      if (!reuseStructure || muelu.is_null()) {
+      if (muelu.is_null()) {
         ParameterList copy = pp;
         if (!copy.isParameter("verbosity")) copy.set("verbosity", "none");  // MueLu prints a lot
+        RCP<OP> Aop = A;
         muelu = MueLu::CreateTpetraPreconditioner<SC, LO, GO, NO>(Aop, copy);
       } else {
+        // The hierarchy's factories were made from the parameters once; set them up on this matrix.
         MueLu::ReuseTpetraPreconditioner<SC, LO, GO, NO>(A, *muelu);
       }
       return muelu;
@@ -216,31 +229,30 @@ std::string PressureSolver::description() const {
   return "Belos " + p.get<std::string>("Solver Type") + " + " + prec;
 }
 
-SolveReport PressureSolver::solve(const PressureSystem& sys, const GlobalIdView& gid, ScalarView p) {
+SolveReport PressureSolver::solve(const PressureSystem& sys, const GlobalIdView& gid, ScalarView p, long long solveIndex) {
   Impl& m = *impl_;
   SolveReport report;
   const std::size_t n = sys.rows();
 
   auto t0 = std::chrono::steady_clock::now();
+  const bool newMaps = m.updateMaps(gid, n, gid.extent(0));
   report.graphReused = m.sameGraph(sys);
   if (report.graphReused)
     m.refillValues(sys);
   else
-    m.buildMatrix(sys, gid);
-  // Within Preconditioner Reuse solves of the last set-up (same number of rows), apply it as it
-  // is, also to a matrix with another graph; otherwise set up anew, reusing the symbolic part when
-  // the matrix object (graph) is the one it was set up on.
+    m.buildMatrix(sys);
+  report.tMatrix = seconds(t0);
+  t0 = std::chrono::steady_clock::now();
+  // Between set-ups (Preconditioner Reuse) the last one is applied as it is, also to a matrix
+  // with another graph on the same maps; otherwise it is set up on this matrix.
   RCP<OP> M;
-  if (!m.lastPrec.is_null() && m.solvesSinceSetUp < m.params.get<int>("Preconditioner Reuse") &&
-      m.lastPrec->getRangeMap()->getNodeNumElements() == n) {
+  if (!newMaps && !m.lastPrec.is_null() && solveIndex % m.params.get<int>("Preconditioner Reuse") != 0) {
     M = m.lastPrec;
-    ++m.solvesSinceSetUp;
     report.preconditionerReused = true;
   } else {
-    M = m.preconditioner(report.graphReused && m.precMatrix.get() == m.A.get());
+    M = m.preconditioner(m.precMatrix.get() == m.A.get());
     m.lastPrec = M;
     m.precMatrix = m.A;
-    m.solvesSinceSetUp = 1;
   }
   report.tPrecond = seconds(t0);
 

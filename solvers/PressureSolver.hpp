@@ -2,10 +2,12 @@
 // chosen in the scene's "Linear Solver" sublist. This header keeps Trilinos' solver headers out
 // of the rest of plunge: only PressureSolver.cpp includes Tpetra/Belos/Ifpack2/MueLu.
 //
-// The Tpetra graph is built once and reused while the CSR structure is unchanged (values are
-// refilled); the preconditioner's symbolic set-up (Ifpack2 initialize(), MueLu hierarchy
-// structure) is reused with it. With "Preconditioner Reuse" = N the whole preconditioner is set up
-// at every N-th solve only and applied unchanged in between, also across graph changes.
+// The Tpetra maps are built once per set of global ids; the matrix views the assembled CSR
+// arrays (no copy), a new one per changed graph on the same maps. Ifpack2's symbolic set-up
+// (initialize()) is reused while the graph is unchanged; MueLu's hierarchy is made from its
+// parameters once and set up anew on each matrix. With "Preconditioner Reuse" = N the whole
+// preconditioner is set up at every N-th solve only and applied unchanged in between, also across
+// graph changes.
 #pragma once
 
 #include "core/Types.hpp"
@@ -25,6 +27,7 @@ struct SolveReport {
   bool converged = false;
   bool graphReused = false;
   bool preconditionerReused = false;  // applied unchanged from an earlier solve (Preconditioner Reuse)
+  double tMatrix = 0.0;           // wall seconds: the Tpetra matrix on the assembled arrays
   double tPrecond = 0.0;          // wall seconds: preconditioner set-up
   double tSolve = 0.0;            // wall seconds: Krylov iterations
 };
@@ -49,7 +52,10 @@ class PressureSolver {
   // particle set whose global ids are `gid` (owned first, then ghosts referenced by sys.cols).
   // A solve that does not converge throws std::runtime_error with the iterations and residual,
   // unless "On Failure" is "Warn" (then it prints a warning and returns the report).
-  SolveReport solve(const PressureSystem& sys, const GlobalIdView& gid, ScalarView p);
+  // `solveIndex` (the step count): with Preconditioner Reuse = N the preconditioner is set up at
+  // the solves whose index is a multiple of N (and whenever there is none for these maps), so the
+  // schedule follows the step count and a restart at a multiple of N continues it exactly.
+  SolveReport solve(const PressureSystem& sys, const GlobalIdView& gid, ScalarView p, long long solveIndex = 0);
 
   std::string description() const;
 

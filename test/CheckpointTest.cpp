@@ -45,7 +45,7 @@ class Checkpoint : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   // 40 steps in one go against 20, a checkpoint, a restart and 20 more: identical states.
-  void checkRestartMatches(const SceneInput& scene);
+  void checkRestartMatches(const SceneInput& scene, double tolerance = 1e-12);
 
   fs::path dir_;
 };
@@ -110,6 +110,20 @@ TEST_F(Checkpoint, RestartedRunMatchesTheUninterruptedRun) {
   checkRestartMatches(smallDamBreak());
 }
 
+// Preconditioner Reuse = 4: the set-ups follow the step count (steps 0, 4, ..., 20, ...), so the run
+// resumed at step 20 sets up where the uninterrupted one does and applies the same preconditioners.
+TEST_F(Checkpoint, RestartedRunWithPreconditionerReuseMatchesTheUninterruptedRun) {
+  checkRestartMatches(smallDamBreak("0.0073", {"Linear Solver/Preconditioner Reuse=4"}));
+}
+
+// Reuse = 3 and a restart at step 20, between two set-ups (18 and 21): the resumed run sets up at
+// step 20 where the uninterrupted one applies step 18's. Both solve every step to the tolerance
+// (1e-8 relative residual), so over the 20 steps after the restart the runs may drift apart by at
+// most about 20 x 1e-8, not more (measured: 8e-13).
+TEST_F(Checkpoint, RestartedRunBetweenPreconditionerSetUpsDiffersOnlyByTheSolverTolerance) {
+  checkRestartMatches(smallDamBreak("0.0073", {"Linear Solver/Preconditioner Reuse=3"}), 20 * 1e-8);
+}
+
 // Settling: the checkpoint is written at t < 0 (step 20 of 2.5e-4 s from t = -0.0075) and the
 // resumed run crosses t = 0 (step 30) as the uninterrupted one does.
 TEST_F(Checkpoint, RestartedRunMatchesTheUninterruptedRunAcrossTheEndOfSettling) {
@@ -144,7 +158,7 @@ TEST_F(Checkpoint, RefusesACheckpointWithoutTheScenesBodies) {
   }
 }
 
-void Checkpoint::checkRestartMatches(const SceneInput& scene) {
+void Checkpoint::checkRestartMatches(const SceneInput& scene, double tolerance) {
   Simulation<2> whole(*scene.params);
   while (!whole.finished()) whole.step();
   ASSERT_EQ(whole.stepCount(), 40);
@@ -171,9 +185,9 @@ void Checkpoint::checkRestartMatches(const SceneInput& scene) {
                dp = relativeDifference(a.p, b.p);
   std::cout << "restart vs uninterrupted, " << a.size() << " particles at step 40: max |difference| / max |field| = "
             << dx << " (x), " << dv << " (v), " << dp << " (p)\n";
-  EXPECT_LE(dx, 1e-12);
-  EXPECT_LE(dv, 1e-12);
-  EXPECT_LE(dp, 1e-12);
+  EXPECT_LE(dx, tolerance);
+  EXPECT_LE(dv, tolerance);
+  EXPECT_LE(dp, tolerance);
   ASSERT_EQ(whole.bodies().size(), resumed.bodies().size());
   for (std::size_t i = 0; i < whole.bodies().size(); ++i) {
     const auto &p = whole.bodies()[i], &q = resumed.bodies()[i];

@@ -175,9 +175,9 @@ TEST(PressureSolver, BadNamesAreClearErrors) {
   EXPECT_NE(msg.find("MueLu"), std::string::npos) << msg;
 }
 
-// Preconditioner Reuse = 3: the first solve sets the preconditioner up, the next two apply it
-// unchanged (the third after the particles moved: another graph, a new matrix) and still reach
-// the tolerance, the fourth sets up again.
+// Preconditioner Reuse = 3: the first solve (index 0) sets the preconditioner up, the next two
+// apply it unchanged (the third after the particles moved: another graph, a new matrix) and still
+// reach the tolerance, the fourth (index 3) sets up again.
 TEST(PressureSolver, ReusesThePreconditionerForTheRequestedNumberOfSolves) {
   DiscSystem disc(0.05);
   auto& ps = disc.ps;
@@ -194,7 +194,7 @@ TEST(PressureSolver, ReusesThePreconditionerForTheRequestedNumberOfSolves) {
         for (std::size_t a = 0; a < ps.size(); ++a) ps.x(a, 0) += 0.01 * std::sin(37.0 * a);
       disc.assemble(1.0 + 0.02 * step);
       Kokkos::deep_copy(p, 0.0);
-      reports.push_back(solver.solve(disc.sys, ps.gid, p));
+      reports.push_back(solver.solve(disc.sys, ps.gid, p, step));
       EXPECT_TRUE(reports.back().converged) << package << " solve " << step;
       EXPECT_LE(reports.back().relativeResidual, 1e-9) << package << " solve " << step;
     }

@@ -36,11 +36,11 @@ TEST(PressureSystem, SymmetricWithEveryFreeSurfaceVariantAndConsistentRows) {
     assemblePressureMatrix<2>(nb, rows, fsc.fullSupportK(), sys);
     std::map<std::pair<int, int>, double> entries;
     for (std::size_t a = 0; a < sys.rows(); ++a)
-      for (int e = sys.rowPtr(a); e < sys.rowPtr(a + 1); ++e) entries[{int(a), sys.cols(e)}] = sys.values(e);
+      for (std::size_t e = sys.rowPtr(a); e < sys.rowPtr(a + 1); ++e) entries[{int(a), sys.cols(e)}] = sys.values(e);
     int corrected = 0, dirichlet = 0;
     for (std::size_t a = 0; a < sys.rows(); ++a) {
       double rowSum = 0.0, diag = 0.0;
-      for (int e = sys.rowPtr(a); e < sys.rowPtr(a + 1); ++e) {
+      for (std::size_t e = sys.rowPtr(a); e < sys.rowPtr(a + 1); ++e) {
         const int c = sys.cols(e);
         rowSum += sys.values(e);
         const double transposed = entries[{c, int(a)}];
@@ -109,7 +109,7 @@ TEST(PressureSystem, NairTomarTransitionWidthMakesTheDiagonalContinuous) {
       buildPressureGraph(list, sys);
       assemblePressureMatrix<2>(nb, rows, fsc.fullSupportK(), sys, kDefaultEtaOverH, &missing);
       double diag = 0.0;
-      for (int e = sys.rowPtr(probe); e < sys.rowPtr(probe + 1); ++e)
+      for (std::size_t e = sys.rowPtr(probe); e < sys.rowPtr(probe + 1); ++e)
         if (sys.cols(e) == int(probe)) diag = sys.values(e);
       if (i > 0) largestStep = std::max(largestStep, std::abs(diag - previous) / K);
       previous = diag;

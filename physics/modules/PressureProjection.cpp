@@ -60,7 +60,8 @@ void PressureProjection<Dim>::apply(StepContext<Dim>& ctx) {
     if (rows_[a] == SurfaceRow::Extrapolated) system_.rhs(a) = wallRhs_[a];
   ctx.timings.assembly += since(t0);
 
-  const SolveReport report = solver_.solve(system_, ctx.ps.gid, ctx.ps.p);
+  const SolveReport report = solver_.solve(system_, ctx.ps.gid, ctx.ps.p, ctx.step);
+  ctx.timings.matrix += report.tMatrix;
   ctx.timings.precond += report.tPrecond;
   ctx.timings.solve += report.tSolve;
   ctx.ppeIterations = report.iterations;
