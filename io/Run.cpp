@@ -330,6 +330,7 @@ int run(const SceneInput& scene, const RunOptions& options) {
   StepTimings total;
   long long iterSum = 0, steps = 0;
   int iterMax = 0;
+  long long fallbacks = 0;
   const auto wall0 = Clock::now();
   const StopOnSignal stop;
   try {
@@ -354,6 +355,11 @@ int run(const SceneInput& scene, const RunOptions& options) {
       total.other += d.timings.other;
       iterSum += d.ppeIterations;
       iterMax = std::max(iterMax, d.ppeIterations);
+      if (!d.ppeFallback.empty()) {
+        ++fallbacks;
+        std::cerr << "warning: step " << d.step << " (t = " << d.time << " s): " << d.ppeFallback
+                  << "; solved by the fallback solver\n";
+      }
       ++steps;
       const bool settled = wasSettling && !sim.settling();  // t = 0: the settled state
       if (sim.time() >= nextSnapshot * (1 - 1e-12) || (snapEvery > 0 && sim.stepCount() % snapEvery == 0) ||
@@ -404,7 +410,9 @@ int run(const SceneInput& scene, const RunOptions& options) {
   row("Krylov solve", total.solve);
   row("other", total.other);
   std::cout << "  PPE iterations: mean " << std::setprecision(1) << std::fixed
-            << (steps ? double(iterSum) / steps : 0.0) << ", max " << iterMax << "\n"
+            << (steps ? double(iterSum) / steps : 0.0) << ", max " << iterMax
+            << (fallbacks ? ", " + std::to_string(fallbacks) + " steps solved by the fallback solver" : std::string())
+            << "\n"
             << "output: " << fs::absolute(dir).string() << " (diagnostics.csv, " << series.size()
             << " snapshots, particles.xmf for ParaView)\n" << std::defaultfloat;
   if (stoppedBy) {

@@ -1,4 +1,11 @@
-<!-- CG + MueLu smoothed-aggregation AMG: iteration count nearly independent of resolution. -->
+<!-- CG + MueLu smoothed-aggregation AMG: iteration count nearly independent of resolution.
+     Symmetric Gauss-Seidel smoothing keeps the V-cycle symmetric positive definite on the SPD PPE
+     matrix, so CG cannot break down on it: the Chebyshev smoother's power-iteration estimate of
+     lambda_max (10 steps) fell short on a drop at twice the example's strain rate, the polynomial
+     went negative at the top of the spectrum and CG stopped with "non-positive p^T A p" (step 336),
+     where unpreconditioned CG finished. Preconditioner Reuse 5: the hierarchy is set up at every
+     fifth step and applied to the four between (dam break at L/40: 16.3 s -> 12 s, 12.5 PPE
+     iterations instead of 10.6; benchmarks/README.md). -->
 <ParameterList name="Linear Solver">
   <Parameter name="Solver Type" type="string" value="CG"/>
   <ParameterList name="Solver Parameters">
@@ -6,14 +13,15 @@
     <Parameter name="Maximum Iterations" type="int" value="500"/>
   </ParameterList>
   <Parameter name="Preconditioner Package" type="string" value="MueLu"/>
+  <Parameter name="Preconditioner Reuse" type="int" value="5"/>
   <ParameterList name="Preconditioner Parameters">
     <Parameter name="verbosity" type="string" value="none"/>
     <Parameter name="multigrid algorithm" type="string" value="sa"/>
     <Parameter name="max levels" type="int" value="10"/>
     <Parameter name="coarse: max size" type="int" value="500"/>
-    <Parameter name="smoother: type" type="string" value="CHEBYSHEV"/>
+    <Parameter name="smoother: type" type="string" value="RELAXATION"/>
     <ParameterList name="smoother: params">
-      <Parameter name="chebyshev: degree" type="int" value="2"/>
+      <Parameter name="relaxation: type" type="string" value="Symmetric Gauss-Seidel"/>
     </ParameterList>
     <Parameter name="aggregation: type" type="string" value="uncoupled"/>
   </ParameterList>

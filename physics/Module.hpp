@@ -50,6 +50,7 @@ struct StepContext {
   StepTimings timings;
   int ppeIterations = 0;
   double ppeResidual = 0;
+  std::string ppeFallback;  // why the PPE's first solver failed this step (On Failure = Fallback)
   // Rigid bodies (Simulation::step moves them): their shapes and viscosity for the modules, and
   // what the modules give back: the force of the fluid on each body particle this step (the
   // reaction of the pair terms of each force the fluid receives from it; zero elsewhere), and the

@@ -339,7 +339,7 @@ void Simulation<Dim>::step() {
   const double dt = chooseTimeStep();
   const bool hasBodies = !bodies_.empty();
   StepContext<Dim> ctx{ps_, domain_, *kernel_, list_, x0_, v0_, dx_, rho0_, mu_, gravity_, time_, dt, step_,
-                       StepTimings{}, 0, 0.0, hasBodies ? &bodies_ : nullptr, solidForce_, Vec<Dim>{}, &walls_};
+                       StepTimings{}, 0, 0.0, std::string(), hasBodies ? &bodies_ : nullptr, solidForce_, Vec<Dim>{}, &walls_};
   const bool settlingStep = settling();  // bodies with Settling = Held wait at rest until t = 0
   if (hasBodies) Kokkos::deep_copy(solidForce_, 0.0);
   try {
@@ -397,6 +397,7 @@ void Simulation<Dim>::step() {
   lastTimings_ = ctx.timings;
   lastIterations_ = ctx.ppeIterations;
   lastResidual_ = ctx.ppeResidual;
+  lastFallback_ = ctx.ppeFallback;
 }
 
 template <int Dim>
@@ -407,6 +408,7 @@ StepDiagnostics Simulation<Dim>::diagnostics() const {
   d.dt = lastDt_;
   d.ppeIterations = lastIterations_;
   d.ppeResidual = lastResidual_;
+  d.ppeFallback = lastFallback_;
   d.timings = lastTimings_;
   for (std::size_t a = 0; a < ps_.nOwned; ++a) {
     double u2 = 0.0, gx = 0.0;

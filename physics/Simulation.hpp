@@ -28,6 +28,7 @@ struct StepDiagnostics {
   double ppeResidual = 0, maxSpeed = 0, fluidKE = 0, fluidPE = 0, volume = 0;
   double bodyKE = 0, bodyPE = 0;  // all rigid bodies: translation + rotation, -M g . R
   StepTimings timings;
+  std::string ppeFallback;  // non-empty: the PPE's first solver failed and the fallback solved it
 };
 
 template <int Dim>
@@ -91,6 +92,7 @@ class Simulation {
   StepTimings lastTimings_;
   int lastIterations_ = 0;
   double lastResidual_ = 0.0;
+  std::string lastFallback_;
 };
 
 // The scene's lattice (Geometry/Lattice; a Hexagonal one fits its rows to the first fluid box).

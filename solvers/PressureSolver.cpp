@@ -43,6 +43,15 @@ double seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Belos' exceptions carry the file, line and test before their message: keep the message.
+std::string lastLine(const std::string& text) {
+  std::string last, line;
+  std::istringstream in(text);
+  while (std::getline(in, line))
+    if (line.find_first_not_of(" \t") != std::string::npos) last = line;
+  return last;
+}
+
 std::string joined(const std::vector<std::string>& v) {
   std::string s;
   for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
@@ -85,11 +94,29 @@ RCP<const ParameterList> linearSolverValidParameters() {
             "(the PPE changes little from one step to the next; 1: set up at every solve)",
             rcp(new Teuchos::EnhancedNumberValidator<int>(1, 1000000, 1)));
     pl->set("On Failure", "Error",
-            "What a solve that misses the tolerance does: stop the run (Error) or print a warning (Warn)",
-            rcp(new Teuchos::StringValidator(Teuchos::tuple<std::string>("Error", "Warn"))));
+            "What a solve that misses the tolerance or breaks down does: stop the run (Error), print a warning and "
+            "go on (Warn), or solve that step again with the 'Fallback' solver and report it (Fallback)",
+            rcp(new Teuchos::StringValidator(Teuchos::tuple<std::string>("Error", "Warn", "Fallback"))));
+    pl->sublist("Fallback", false,
+                "With On Failure = Fallback: the solver for a step the first one fails, a Linear Solver list of its "
+                "own (e.g. Include = gmres-riluk.xml)")
+        .disableRecursiveValidation();
     return RCP<const ParameterList>(pl);
   }();
   return valid;
+}
+
+ParameterList fallbackParameters(const ParameterList& ls, const std::string& source) {
+  ParameterList fallback = ls.sublist("Fallback");
+  if (!fallback.isParameter("Solver Type"))
+    throw InputError(source + ": 'Linear Solver/On Failure' = Fallback needs the solver in a 'Linear Solver/Fallback' "
+                     "sublist with its 'Solver Type' (e.g. <Parameter name=\"Include\" type=\"string\" "
+                     "value=\"gmres-riluk.xml\"/> in it)");
+  validateAndFillDefaults(fallback, *linearSolverValidParameters(), source + " (Linear Solver/Fallback)");
+  if (fallback.get<std::string>("On Failure") == "Fallback")
+    throw InputError(source + ": 'Linear Solver/Fallback/On Failure' = Fallback: the fallback solver has no fallback "
+                     "of its own (use Error or Warn)");
+  return fallback;
 }
 
 void checkLinearSolverNames(const ParameterList& ls, const std::string& source) {
@@ -121,6 +148,8 @@ void checkLinearSolverNames(const ParameterList& ls, const std::string& source) 
       throw InputError(source + ": parameter 'Linear Solver/Preconditioner Type' = " + prec +
                        ": Ifpack2 does not know this preconditioner. Allowed: " + joined(ifpack2Names()));
   }
+  if (ls.get<std::string>("On Failure") == "Fallback")
+    checkLinearSolverNames(fallbackParameters(ls, source), source + " (Linear Solver/Fallback)");
 }
 
 struct PressureSolver::Impl {
@@ -141,6 +170,7 @@ struct PressureSolver::Impl {
   RCP<Matrix> precMatrix;
   RCP<BelosFactory> factory = rcp(new BelosFactory);
   RCP<Belos::SolverManager<SC, MV, OP>> belos;
+  std::unique_ptr<PressureSolver> fallback;  // On Failure = Fallback
 
   // True when the maps were rebuilt.
   bool updateMaps(const GlobalIdView& gid, std::size_t nRows, std::size_t nCols) {
@@ -212,12 +242,80 @@ struct PressureSolver::Impl {
     }
     return Teuchos::null;
   }
+
+  // One solve with this solver's settings: the report says whether it converged; a Krylov
+  // breakdown throws.
+  SolveReport attempt(const PressureSystem& sys, const GlobalIdView& gid, ScalarView p, long long solveIndex) {
+    SolveReport report;
+    const std::size_t n = sys.rows();
+    auto t0 = std::chrono::steady_clock::now();
+    const bool newMaps = updateMaps(gid, n, gid.extent(0));
+    report.graphReused = sameGraph(sys);
+    if (report.graphReused)
+      refillValues(sys);
+    else
+      buildMatrix(sys);
+    report.tMatrix = seconds(t0);
+    t0 = std::chrono::steady_clock::now();
+    // Between set-ups (Preconditioner Reuse) the last one is applied as it is, also to a matrix
+    // with another graph on the same maps; otherwise it is set up on this matrix.
+    RCP<OP> M;
+    if (!newMaps && !lastPrec.is_null() && solveIndex % params.get<int>("Preconditioner Reuse") != 0) {
+      M = lastPrec;
+      report.preconditionerReused = true;
+    } else {
+      M = preconditioner(precMatrix.get() == A.get());
+      lastPrec = M;
+      precMatrix = A;
+    }
+    report.tPrecond = seconds(t0);
+
+    auto map = A->getRowMap();
+    auto X = rcp(new MV(map, 1));
+    auto B = rcp(new MV(map, 1));
+    {
+      auto x = X->getDataNonConst(0);
+      auto b = B->getDataNonConst(0);
+      for (std::size_t i = 0; i < n; ++i) {
+        x[i] = p(i);
+        b[i] = sys.rhs(i);
+      }
+    }
+    auto problem = rcp(new Belos::LinearProblem<SC, MV, OP>(A, X, B));
+    if (!M.is_null()) problem->setRightPrec(M);
+    report.tolerance = params.sublist("Solver Parameters").get<double>("Convergence Tolerance");
+
+    // Belos tests its implicit (recursively updated) residual, which can drift from the true one;
+    // when they disagree by more than 10x, solve once more from the current iterate.
+    MV R(map, 1);
+    Teuchos::Array<double> rn(1), bn(1);
+    B->norm2(bn());
+    t0 = std::chrono::steady_clock::now();
+    for (int attempt = 0; attempt < 2; ++attempt) {
+      problem->setProblem();
+      belos->setProblem(problem);
+      const Belos::ReturnType belosResult = belos->solve();
+      report.iterations += belos->getNumIters();
+      A->apply(*X, R);
+      R.update(1.0, *B, -1.0);
+      R.norm2(rn());
+      report.relativeResidual = bn[0] > 0.0 ? rn[0] / bn[0] : rn[0];
+      report.converged = belosResult == Belos::Converged && report.relativeResidual <= 10.0 * report.tolerance;
+      if (report.converged || belosResult != Belos::Converged) break;
+    }
+    report.tSolve = seconds(t0);
+    auto x = X->getData(0);
+    for (std::size_t i = 0; i < n; ++i) p(i) = x[i];
+    return report;
+  }
 };
 
 PressureSolver::PressureSolver(const ParameterList& params) : impl_(new Impl) {
   impl_->params = params;
   RCP<ParameterList> sp = rcp(new ParameterList(params.sublist("Solver Parameters")));
   impl_->belos = impl_->factory->create(params.get<std::string>("Solver Type"), sp);
+  if (params.get<std::string>("On Failure") == "Fallback")
+    impl_->fallback = std::make_unique<PressureSolver>(fallbackParameters(params, "Linear Solver"));
 }
 
 PressureSolver::~PressureSolver() = default;
@@ -226,84 +324,43 @@ std::string PressureSolver::description() const {
   const ParameterList& p = impl_->params;
   std::string prec = p.get<std::string>("Preconditioner Package");
   if (prec == "Ifpack2") prec += " " + p.get<std::string>("Preconditioner Type");
-  return "Belos " + p.get<std::string>("Solver Type") + " + " + prec;
+  std::string d = "Belos " + p.get<std::string>("Solver Type") + " + " + prec;
+  if (impl_->fallback) d += " (fallback: " + impl_->fallback->description() + ")";
+  return d;
 }
 
 SolveReport PressureSolver::solve(const PressureSystem& sys, const GlobalIdView& gid, ScalarView p, long long solveIndex) {
   Impl& m = *impl_;
+  const std::string onFailure = m.params.get<std::string>("On Failure");
+  std::vector<double> guess;
+  if (m.fallback) guess.assign(p.data(), p.data() + sys.rows());
+  std::string failure;
   SolveReport report;
-  const std::size_t n = sys.rows();
-
-  auto t0 = std::chrono::steady_clock::now();
-  const bool newMaps = m.updateMaps(gid, n, gid.extent(0));
-  report.graphReused = m.sameGraph(sys);
-  if (report.graphReused)
-    m.refillValues(sys);
-  else
-    m.buildMatrix(sys);
-  report.tMatrix = seconds(t0);
-  t0 = std::chrono::steady_clock::now();
-  // Between set-ups (Preconditioner Reuse) the last one is applied as it is, also to a matrix
-  // with another graph on the same maps; otherwise it is set up on this matrix.
-  RCP<OP> M;
-  if (!newMaps && !m.lastPrec.is_null() && solveIndex % m.params.get<int>("Preconditioner Reuse") != 0) {
-    M = m.lastPrec;
-    report.preconditionerReused = true;
-  } else {
-    M = m.preconditioner(m.precMatrix.get() == m.A.get());
-    m.lastPrec = M;
-    m.precMatrix = m.A;
-  }
-  report.tPrecond = seconds(t0);
-
-  auto map = m.A->getRowMap();
-  auto X = rcp(new MV(map, 1));
-  auto B = rcp(new MV(map, 1));
-  {
-    auto x = X->getDataNonConst(0);
-    auto b = B->getDataNonConst(0);
-    for (std::size_t i = 0; i < n; ++i) {
-      x[i] = p(i);
-      b[i] = sys.rhs(i);
-    }
-  }
-  auto problem = rcp(new Belos::LinearProblem<SC, MV, OP>(m.A, X, B));
-  if (!M.is_null()) problem->setRightPrec(M);
-  report.tolerance = m.params.sublist("Solver Parameters").get<double>("Convergence Tolerance");
-
-  // Belos tests its implicit (recursively updated) residual, which can drift from the true one;
-  // when they disagree by more than 10x, solve once more from the current iterate.
-  MV R(map, 1);
-  Teuchos::Array<double> rn(1), bn(1);
-  B->norm2(bn());
-  t0 = std::chrono::steady_clock::now();
-  for (int attempt = 0; attempt < 2; ++attempt) {
-    problem->setProblem();
-    m.belos->setProblem(problem);
-    const Belos::ReturnType belosResult = m.belos->solve();
-    report.iterations += m.belos->getNumIters();
-    m.A->apply(*X, R);
-    R.update(1.0, *B, -1.0);
-    R.norm2(rn());
-    report.relativeResidual = bn[0] > 0.0 ? rn[0] / bn[0] : rn[0];
-    report.converged = belosResult == Belos::Converged && report.relativeResidual <= 10.0 * report.tolerance;
-    if (report.converged || belosResult != Belos::Converged) break;
-  }
-  report.tSolve = seconds(t0);
-
-  {
-    auto x = X->getData(0);
-    for (std::size_t i = 0; i < n; ++i) p(i) = x[i];
-  }
-  if (!report.converged) {
+  try {
+    report = m.attempt(sys, gid, p, solveIndex);
+    if (report.converged) return report;
     std::ostringstream msg;
     msg << "pressure solve did not converge (" << description() << "): " << report.iterations
-        << " iterations, relative residual " << report.relativeResidual << " > tolerance "
-        << report.tolerance;
-    if (m.params.get<std::string>("On Failure") == "Error") throw std::runtime_error(msg.str());
-    std::cerr << "warning: " << msg.str() << "\n";
+        << " iterations, relative residual " << report.relativeResidual << " > tolerance " << report.tolerance;
+    failure = msg.str();
+  } catch (const std::exception& e) {  // a Krylov breakdown (e.g. CG's non-positive p^T A p)
+    if (!m.fallback) throw;
+    failure = "pressure solve failed (" + description() + "): " + lastLine(e.what());
   }
-  return report;
+  if (onFailure == "Error") throw std::runtime_error(failure);
+  if (onFailure == "Warn") {
+    std::cerr << "warning: " << failure << "\n";
+    return report;
+  }
+  // Fallback: this step again from the same initial guess with the second solver.
+  std::copy(guess.begin(), guess.end(), p.data());
+  SolveReport second = m.fallback->solve(sys, gid, p, solveIndex);
+  second.fallback = failure;
+  second.tMatrix += report.tMatrix;
+  second.tPrecond += report.tPrecond;
+  second.tSolve += report.tSolve;
+  second.iterations += report.iterations;
+  return second;
 }
 
 }  // namespace plunge

@@ -30,6 +30,7 @@ struct SolveReport {
   double tMatrix = 0.0;           // wall seconds: the Tpetra matrix on the assembled arrays
   double tPrecond = 0.0;          // wall seconds: preconditioner set-up
   double tSolve = 0.0;            // wall seconds: Krylov iterations
+  std::string fallback;           // On Failure = Fallback: why the first solver failed (empty: it did not)
 };
 
 // The valid "Linear Solver" sublist (defaults, docs and validators).
@@ -39,6 +40,10 @@ Teuchos::RCP<const Teuchos::ParameterList> linearSolverValidParameters();
 // name and the keys of the pass-through "Solver Parameters" sublist. Throws InputError naming
 // `source`, the parameter path and the allowed values.
 void checkLinearSolverNames(const Teuchos::ParameterList& linearSolver, const std::string& source);
+
+// The validated "Fallback" sublist of a Linear Solver list with On Failure = Fallback (InputError
+// naming `source` when it is missing, invalid or falls back again).
+Teuchos::ParameterList fallbackParameters(const Teuchos::ParameterList& linearSolver, const std::string& source);
 
 class PressureSolver {
  public:
@@ -50,8 +55,10 @@ class PressureSolver {
 
   // Solves sys for p (in: initial guess, out: solution) of the first sys.rows() entries of the
   // particle set whose global ids are `gid` (owned first, then ghosts referenced by sys.cols).
-  // A solve that does not converge throws std::runtime_error with the iterations and residual,
-  // unless "On Failure" is "Warn" (then it prints a warning and returns the report).
+  // A solve that does not converge or breaks down throws std::runtime_error with the iterations
+  // and residual, unless "On Failure" is "Warn" (a warning, the report returned) or "Fallback"
+  // (the step solved again by the Fallback solver from the same initial guess; report.fallback
+  // says why, the times and iterations are both solvers').
   // `solveIndex` (the step count): with Preconditioner Reuse = N the preconditioner is set up at
   // the solves whose index is a multiple of N (and whenever there is none for these maps), so the
   // schedule follows the step count and a restart at a multiple of N continues it exactly.

@@ -129,6 +129,15 @@ plunge_unit_test(test_checkpoint unit SOURCES CheckpointTest.cpp LIBS plunge_run
 target_compile_definitions(test_checkpoint PRIVATE PLUNGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # ... a periodic checkpoint, then `plunge run --restart` from it to a later step ...
 set(PLUNGE_RESTART_SCENE ${PROJECT_SOURCE_DIR}/examples/dam_break/scene.xml)
+# The drop at twice the example's strain rate: CG + MueLu broke down on it at step 336 ("non-positive
+# p^T A p") while the smoother was Chebyshev; with the preset's symmetric Gauss-Seidel V-cycle every
+# one of the 380 steps converges with CG (no fallback is configured: a breakdown fails the run).
+add_test(NAME run:elliptical_drop-double-strain
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/elliptical_drop/scene.xml
+          --output ${CMAKE_CURRENT_BINARY_DIR}/run-elliptical_drop-double-strain
+          --set "Geometry/Blocks/Drop/Initial Strain Rate={-200.0, 200.0}")
+set_tests_properties(run:elliptical_drop-double-strain PROPERTIES LABELS regression
+  PASS_REGULAR_EXPRESSION "run finished: 380 steps to t = 0.0076 s.*exit status 0")
 set(PLUNGE_RESTART_DIR ${CMAKE_CURRENT_BINARY_DIR}/run-dam_break-restart)
 add_test(NAME run:dam_break-checkpoint
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> run ${PLUNGE_RESTART_SCENE} --output ${PLUNGE_RESTART_DIR} --set "Geometry/Particle Spacing=0.0073"

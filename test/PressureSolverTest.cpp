@@ -143,6 +143,58 @@ TEST(PressureSolver, NonConvergenceIsAnErrorOrAWarning) {
   EXPECT_GT(r.report.relativeResidual, 1e-8);
 }
 
+// On Failure = Fallback: a step the first solver cannot finish (one iteration allowed) is solved
+// again by the Fallback solver from the same initial guess, to the fallback's tolerance, and the
+// report says why; the times and iterations are both solvers'.
+TEST(PressureSolver, AFailedSolveIsSolvedAgainByTheFallback) {
+  Teuchos::ParameterList params = *linearSolverValidParameters();
+  params.sublist("Solver Parameters").set("Maximum Iterations", 1);
+  params.set("Preconditioner Package", "None");
+  params.set("On Failure", "Fallback");
+  Teuchos::ParameterList& fallback = params.sublist("Fallback");
+  fallback.set("Solver Type", "GMRES");
+  fallback.set("Preconditioner Type", "RILUK");
+  const auto r = test::solvePoissonBall<2>(0.05, FreeSurfaceSettings{}, params);
+  EXPECT_TRUE(r.report.converged);
+  EXPECT_LE(r.report.relativeResidual, 1e-8);
+  EXPECT_NE(r.report.fallback.find("did not converge"), std::string::npos) << r.report.fallback;
+  EXPECT_NE(r.report.fallback.find("BiCGStab"), std::string::npos) << r.report.fallback;
+  EXPECT_GT(r.report.iterations, 1);
+  // The same answer as the fallback solver alone.
+  Teuchos::ParameterList alone = *linearSolverValidParameters();
+  alone.set("Solver Type", "GMRES");
+  alone.set("Preconditioner Type", "RILUK");
+  const auto direct = test::solvePoissonBall<2>(0.05, FreeSurfaceSettings{}, alone);
+  ASSERT_EQ(direct.p.size(), r.p.size());
+  double diff = 0.0, scale = 0.0;
+  for (std::size_t i = 0; i < r.p.size(); ++i) {
+    diff = std::max(diff, std::abs(r.p[i] - direct.p[i]));
+    scale = std::max(scale, std::abs(direct.p[i]));
+  }
+  EXPECT_LT(diff / scale, 1e-6);
+}
+
+TEST(PressureSolver, AFallbackWithoutItsSolverOrWithAFallbackOfItsOwnIsAnError) {
+  std::string msg = messageOf([] {
+    loadSublistFile(writeTemp("no-fallback.xml", preset("CG", "ILUT", R"(<Parameter name="On Failure" type="string" value="Fallback"/>)")));
+  });
+  EXPECT_NE(msg.find("no-fallback.xml"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("Linear Solver/Fallback"), std::string::npos) << msg;
+  msg = messageOf([] {
+    loadSublistFile(writeTemp("chain.xml", preset("CG", "ILUT", R"(<Parameter name="On Failure" type="string" value="Fallback"/>
+      <ParameterList name="Fallback"><Parameter name="Solver Type" type="string" value="GMRES"/>
+      <Parameter name="On Failure" type="string" value="Fallback"/></ParameterList>)")));
+  });
+  EXPECT_NE(msg.find("chain.xml"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("Fallback/On Failure"), std::string::npos) << msg;
+  msg = messageOf([] {
+    loadSublistFile(writeTemp("bad-fallback.xml", preset("CG", "ILUT", R"(<Parameter name="On Failure" type="string" value="Fallback"/>
+      <ParameterList name="Fallback"><Parameter name="Solver Type" type="string" value="GMRESS"/></ParameterList>)")));
+  });
+  EXPECT_NE(msg.find("bad-fallback.xml"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("GMRESS"), std::string::npos) << msg;
+}
+
 TEST(PressureSolver, BadNamesAreClearErrors) {
   std::string msg = messageOf([] { loadSublistFile(writeTemp("bad-solver.xml", preset("BiCGStabb", "ILUT"))); });
   EXPECT_NE(msg.find("bad-solver.xml"), std::string::npos) << msg;

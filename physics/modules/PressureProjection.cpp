@@ -66,6 +66,7 @@ void PressureProjection<Dim>::apply(StepContext<Dim>& ctx) {
   ctx.timings.solve += report.tSolve;
   ctx.ppeIterations = report.iterations;
   ctx.ppeResidual = report.relativeResidual;
+  ctx.ppeFallback = report.fallback;
 
   t0 = std::chrono::steady_clock::now();
   correctVelocity(ctx);

@@ -1,0 +1,143 @@
+#!/usr/bin/python3
+"""Speed and memory of the whole ISPH step (issue: speed and memory), run by hand on an idle machine.
+
+Cases (each one plunge run, wrapped in /usr/bin/time for the peak resident memory):
+  dam40   examples/dam_break at L/40 (dx 0.00365, 4 658 particles) to t = 0.3 s, 2 threads
+  dam80   the same at L/80 (dx 0.001825, 18 216 particles), 2 threads
+  tank3d  benchmarks/tank3d.xml (238 000 particles, 3D) for 5 steps, 1 thread
+
+Per run: wall time, steps, particle-steps per second per core (particles x steps / wall / threads),
+the step's phases (the run's own table), PPE iterations (mean, max), the dam break's front deviation
+from Koshizuka & Oka (examples/dam_break/compare.py), the peak resident memory and bytes per
+particle. Rows are appended to results/speed.csv under a --label (e.g. 'before' for a build of an
+older commit given with --plunge, 'after' for this one); results/speed.md is rewritten from the CSV
+with one table per case.
+
+  /usr/bin/python3 benchmarks/speed.py --label after
+  /usr/bin/python3 benchmarks/speed.py --label before --plunge /tmp/build_old/plunge --cases dam40
+  /usr/bin/python3 benchmarks/speed.py --label cfl0.4 --cases dam40 --set "Time Stepping/CFL Factor=0.4"
+"""
+import argparse
+import csv
+import os
+import re
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+
+CASES = {
+    "dam40": dict(scene="examples/dam_break/scene.xml", threads=2,
+                  sets=["Geometry/Particle Spacing=0.00365"], front=True),
+    "dam80": dict(scene="examples/dam_break/scene.xml", threads=2,
+                  sets=["Geometry/Particle Spacing=0.001825"], front=True),
+    "tank3d": dict(scene="benchmarks/tank3d.xml", threads=1, sets=[], front=False),
+}
+PHASES = ["neighbour search", "predictor (forces)", "PPE assembly", "PPE matrix (Tpetra)", "preconditioner",
+          "Krylov solve", "other"]
+FIELDS = ["case", "label", "particles", "threads", "steps", "wall_s", "particle_steps_per_s_per_core",
+          "iterations_mean", "iterations_max", "front_deviation_pct", "peak_rss_mb", "bytes_per_particle"] + \
+         [p + " %" for p in PHASES] + ["sets", "load_before", "status"]
+
+
+def run_case(name, plunge, label, extra_sets, out_root):
+    case = CASES[name]
+    out = os.path.join(out_root, f"{name}-{label}")
+    cmd = ["/usr/bin/time", "-f", "maxrss_kb %M", plunge, "run", os.path.join(ROOT, case["scene"]), "--output", out,
+           "--set", "Output/Snapshot Interval=10"]
+    for s in case["sets"] + extra_sets:
+        cmd += ["--set", s]
+    env = dict(os.environ, OMP_NUM_THREADS=str(case["threads"]))
+    load = os.getloadavg()[0]
+    t0 = time.time()
+    proc = subprocess.run(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    print(f"  {name} [{label}]: {time.time() - t0:.1f} s", flush=True)
+    with open(out + ".log", "w") as f:
+        f.write(" ".join(cmd) + "\n" + proc.stdout + "\n--- stderr ---\n" + proc.stderr)
+    text = proc.stdout
+    row = {k: "" for k in FIELDS}
+    row.update(case=name, label=label, sets="; ".join(extra_sets), load_before=f"{load:.2f}")
+    m = re.search(r"(\d+) particles: .*; (\d+) threads", text)
+    if m:
+        row["particles"], row["threads"] = int(m.group(1)), int(m.group(2))
+    m = re.search(r"run finished: (\d+) steps to t = \S+ s in ([0-9.]+) s wall", text)
+    m_rss = re.search(r"maxrss_kb (\d+)", proc.stderr)
+    if m_rss:
+        row["peak_rss_mb"] = f"{int(m_rss.group(1)) / 1024:.0f}"
+        if row["particles"]:
+            row["bytes_per_particle"] = f"{int(m_rss.group(1)) * 1024 / row['particles']:.0f}"
+    if proc.returncode != 0 or not m:
+        err = [l for l in proc.stderr.splitlines() if l.strip() and not l.startswith("maxrss")]
+        row["status"] = err[-1] if err else f"exit status {proc.returncode}"
+        return row
+    row["status"] = "ok"
+    steps, wall = int(m.group(1)), float(m.group(2))
+    row["steps"], row["wall_s"] = steps, f"{wall:.2f}"
+    row["particle_steps_per_s_per_core"] = f"{row['particles'] * steps / wall / row['threads']:.3g}"
+    for p in PHASES:
+        mp = re.search(re.escape(p) + r"\s+([0-9.]+) s\s+([0-9.]+) %", text)
+        if mp:
+            row[p + " %"] = mp.group(2)
+    mi = re.search(r"PPE iterations: mean ([0-9.]+), max (\d+)", text)
+    if mi:
+        row["iterations_mean"], row["iterations_max"] = mi.group(1), mi.group(2)
+    if case["front"]:
+        c = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "examples/dam_break/compare.py"), out],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        mf = re.search(r"mean \|relative deviation\| = ([0-9.]+) %", c.stdout)
+        if mf:
+            row["front_deviation_pct"] = mf.group(1)
+    return row
+
+
+def write_tables(csv_path, md_path):
+    with open(csv_path) as f:
+        rows = list(csv.DictReader(f))
+    lines = ["# Speed and memory (benchmarks/speed.py)", "",
+             "Rows in run order; wall times only compare between runs on an otherwise idle machine "
+             "(load_before is the 1-minute load average before the run).", ""]
+    cols = ["label", "sets", "particles", "threads", "steps", "wall_s", "particle_steps_per_s_per_core",
+            "iterations_mean", "iterations_max", "front_deviation_pct", "peak_rss_mb", "bytes_per_particle"] + \
+           [p + " %" for p in PHASES] + ["load_before", "status"]
+    for case in CASES:
+        sel = [r for r in rows if r["case"] == case]
+        if not sel:
+            continue
+        lines += [f"## {case}", "", "| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
+        lines += ["| " + " | ".join(r.get(c, "") for c in cols) + " |" for r in sel]
+        lines.append("")
+    with open(md_path, "w") as f:
+        f.write("\n".join(lines))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--cases", nargs="+", default=list(CASES), choices=list(CASES))
+    ap.add_argument("--label", required=True, help="the row's name in the tables (e.g. before, after)")
+    ap.add_argument("--plunge", default=os.path.join(ROOT, "build", "plunge"))
+    ap.add_argument("--set", action="append", default=[], help="an override for every case")
+    ap.add_argument("--out", default=os.path.join(HERE, "results"))
+    ap.add_argument("--runs", default=os.path.join(ROOT, "output", "benchmarks", "speed"))
+    args = ap.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    csv_path = os.path.join(args.out, "speed.csv")
+    new = not os.path.exists(csv_path)
+    for name in args.cases:
+        row = run_case(name, args.plunge, args.label, args.set, args.runs)
+        with open(csv_path, "a", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=FIELDS)
+            if new:
+                w.writeheader()
+                new = False
+            w.writerow(row)
+        write_tables(csv_path, os.path.join(args.out, "speed.md"))
+        print("    " + ", ".join(f"{k}={row[k]}" for k in ("steps", "wall_s", "particle_steps_per_s_per_core",
+                                                            "iterations_mean", "front_deviation_pct",
+                                                            "bytes_per_particle", "status")), flush=True)
+
+
+if __name__ == "__main__":
+    main()
