@@ -34,11 +34,11 @@ CASES = {
                   sets=["Geometry/Particle Spacing=0.00365"], front=True),
     "dam80": dict(scene="examples/dam_break/scene.xml", threads=2,
                   sets=["Geometry/Particle Spacing=0.001825"], front=True),
-    "tank3d": dict(scene="benchmarks/tank3d.xml", threads=1, sets=[], front=False),
+    "tank3d": dict(scene="benchmarks/tank3d.xml", threads=1, sets=["Output/Snapshot Interval=10"], front=False),
 }
 PHASES = ["neighbour search", "predictor (forces)", "PPE assembly", "PPE matrix (Tpetra)", "preconditioner",
           "Krylov solve", "other"]
-FIELDS = ["case", "label", "particles", "threads", "steps", "wall_s", "particle_steps_per_s_per_core",
+FIELDS = ["case", "label", "particles", "threads", "steps", "wall_s", "cpu_s", "particle_steps_per_s_per_core",
           "iterations_mean", "iterations_max", "front_deviation_pct", "peak_rss_mb", "bytes_per_particle"] + \
          [p + " %" for p in PHASES] + ["sets", "load_before", "status"]
 
@@ -46,8 +46,7 @@ FIELDS = ["case", "label", "particles", "threads", "steps", "wall_s", "particle_
 def run_case(name, plunge, label, extra_sets, out_root):
     case = CASES[name]
     out = os.path.join(out_root, f"{name}-{label}")
-    cmd = ["/usr/bin/time", "-f", "maxrss_kb %M", plunge, "run", os.path.join(ROOT, case["scene"]), "--output", out,
-           "--set", "Output/Snapshot Interval=10"]
+    cmd = ["/usr/bin/time", "-f", "maxrss_kb %M cpu_s %U %S", plunge, "run", os.path.join(ROOT, case["scene"]), "--output", out]
     for s in case["sets"] + extra_sets:
         cmd += ["--set", s]
     env = dict(os.environ, OMP_NUM_THREADS=str(case["threads"]))
@@ -64,9 +63,10 @@ def run_case(name, plunge, label, extra_sets, out_root):
     if m:
         row["particles"], row["threads"] = int(m.group(1)), int(m.group(2))
     m = re.search(r"run finished: (\d+) steps to t = \S+ s in ([0-9.]+) s wall", text)
-    m_rss = re.search(r"maxrss_kb (\d+)", proc.stderr)
+    m_rss = re.search(r"maxrss_kb (\d+) cpu_s ([0-9.]+) ([0-9.]+)", proc.stderr)
     if m_rss:
         row["peak_rss_mb"] = f"{int(m_rss.group(1)) / 1024:.0f}"
+        row["cpu_s"] = f"{float(m_rss.group(2)) + float(m_rss.group(3)):.2f}"
         if row["particles"]:
             row["bytes_per_particle"] = f"{int(m_rss.group(1)) * 1024 / row['particles']:.0f}"
     if proc.returncode != 0 or not m:
@@ -98,8 +98,9 @@ def write_tables(csv_path, md_path):
         rows = list(csv.DictReader(f))
     lines = ["# Speed and memory (benchmarks/speed.py)", "",
              "Rows in run order; wall times only compare between runs on an otherwise idle machine "
-             "(load_before is the 1-minute load average before the run).", ""]
-    cols = ["label", "sets", "particles", "threads", "steps", "wall_s", "particle_steps_per_s_per_core",
+             "(load_before is the 1-minute load average before the run); cpu_s (user + system, all "
+             "threads) is less sensitive to other load. Phases are % of the step's timed total.", ""]
+    cols = ["label", "sets", "particles", "threads", "steps", "wall_s", "cpu_s", "particle_steps_per_s_per_core",
             "iterations_mean", "iterations_max", "front_deviation_pct", "peak_rss_mb", "bytes_per_particle"] + \
            [p + " %" for p in PHASES] + ["load_before", "status"]
     for case in CASES:

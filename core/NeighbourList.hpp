@@ -8,12 +8,12 @@
 namespace plunge {
 
 struct NeighbourList {
-  IntView offsets;  // size nRows + 1
+  OffsetView offsets;  // size nRows + 1 (64-bit: the pair count passes 2^31 near 3e7 particles in 3D)
   IntView indices;  // local particle indices (owned or ghost)
   double radius = 0.0;
 
   std::size_t rows() const { return offsets.extent(0) == 0 ? 0 : offsets.extent(0) - 1; }
-  int count(std::size_t a) const { return offsets(a + 1) - offsets(a); }
+  int count(std::size_t a) const { return static_cast<int>(offsets(a + 1) - offsets(a)); }
   // True when both lists have the same rows and the same neighbours in each row.
   bool sameStructure(const NeighbourList& other) const;
 };

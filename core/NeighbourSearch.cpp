@@ -12,7 +12,7 @@ namespace plunge {
 bool NeighbourList::sameStructure(const NeighbourList& other) const {
   if (offsets.extent(0) != other.offsets.extent(0)) return false;
   if (indices.extent(0) != other.indices.extent(0)) return false;
-  return std::memcmp(offsets.data(), other.offsets.data(), offsets.extent(0) * sizeof(int)) == 0 &&
+  return std::memcmp(offsets.data(), other.offsets.data(), offsets.extent(0) * sizeof(std::size_t)) == 0 &&
          std::memcmp(indices.data(), other.indices.data(), indices.extent(0) * sizeof(int)) == 0;
 }
 
@@ -113,8 +113,8 @@ void NeighbourSearch<Dim>::build(const ParticleSet<Dim>& ps, NeighbourList& list
   };
 
   list.radius = radius_;
-  list.offsets = IntView("neighbour offsets", nRows + 1);
-  int* offsets = list.offsets.data();
+  list.offsets = OffsetView("neighbour offsets", nRows + 1);
+  std::size_t* offsets = list.offsets.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < nRows; ++a) {
     int c = 0;
@@ -128,7 +128,7 @@ void NeighbourSearch<Dim>::build(const ParticleSet<Dim>& ps, NeighbourList& list
   int* idx = list.indices.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < nRows; ++a) {
-    int k = offsets[a];
+    std::size_t k = offsets[a];
     forEachNeighbour(a, [&](int b) { idx[k++] = b; });
     std::sort(idx + offsets[a], idx + offsets[a + 1]);
   }
@@ -139,16 +139,17 @@ NeighbourList NeighbourSearch<Dim>::bruteForce(const ParticleSet<Dim>& ps, const
                                                double radius) {
   NeighbourList list;
   list.radius = radius;
-  std::vector<int> offsets{0}, indices;
+  std::vector<std::size_t> offsets{0};
+  std::vector<int> indices;
   for (std::size_t a = 0; a < ps.nOwned; ++a) {
     for (std::size_t b = 0; b < ps.size(); ++b) {
       if (a == b) continue;
       const Vec<Dim> r = domain.separation(&ps.x(a, 0), &ps.x(b, 0));
       if (dot<Dim>(r, r) < radius * radius) indices.push_back(static_cast<int>(b));
     }
-    offsets.push_back(static_cast<int>(indices.size()));
+    offsets.push_back(indices.size());
   }
-  list.offsets = IntView("offsets", offsets.size());
+  list.offsets = OffsetView("offsets", offsets.size());
   list.indices = IntView("indices", indices.size());
   std::copy(offsets.begin(), offsets.end(), list.offsets.data());
   std::copy(indices.begin(), indices.end(), list.indices.data());

@@ -5,11 +5,14 @@
      went negative at the top of the spectrum and CG stopped with "non-positive p^T A p" (step 336),
      where unpreconditioned CG finished. Preconditioner Reuse 5: the hierarchy is set up at every
      fifth step and applied to the four between (dam break at L/40: 16.3 s -> 12 s, 12.5 PPE
-     iterations instead of 10.6; benchmarks/README.md). -->
+     iterations instead of 10.6; benchmarks/README.md). Tolerance 1e-7 (was 1e-8): 13 % fewer
+     iterations; of the validation results only Taylor-Green's decay-rate error moves, 0.63 -> 0.56 %
+     (1e-6 would save 26 % and move it to 0.41 %: the solver's error no longer small beside the
+     method's). -->
 <ParameterList name="Linear Solver">
   <Parameter name="Solver Type" type="string" value="CG"/>
   <ParameterList name="Solver Parameters">
-    <Parameter name="Convergence Tolerance" type="double" value="1e-8"/>
+    <Parameter name="Convergence Tolerance" type="double" value="1e-7"/>
     <Parameter name="Maximum Iterations" type="int" value="500"/>
   </ParameterList>
   <Parameter name="Preconditioner Package" type="string" value="MueLu"/>

@@ -28,7 +28,7 @@ struct Neighbourhood {
   void forEachNeighbour(std::size_t a, F&& f) const {
     const double* x = particles.x.data();
     const int* idx = list.indices.data();
-    for (int k = list.offsets(a); k < list.offsets(a + 1); ++k) {
+    for (std::size_t k = list.offsets(a), end = list.offsets(a + 1); k < end; ++k) {
       const int b = idx[k];
       const Vec<Dim> rab = domain.separation(x + Dim * a, x + Dim * b);
       const double r = std::sqrt(dot<Dim>(rab, rab));

@@ -147,12 +147,14 @@ void renormalisation(const Neighbourhood<Dim>& nb, TensorView<Dim> L) {
 
 template <int Dim>
 void divergence(const Neighbourhood<Dim>& nb, const VectorView<Dim>& u, DivergenceForm form,
-                const TensorView<Dim>& L, ScalarView out) {
+                const TensorView<Dim>& L, ScalarView out, const std::vector<unsigned char>* rows,
+                unsigned char select) {
   const auto& ps = nb.particles;
   if (form == DivergenceForm::Corrected && L.extent(0) < nb.rows())
     throw std::logic_error("corrected divergence needs the renormalisation matrices");
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < nb.rows(); ++a) {
+    if (rows && (*rows)[a] != select) continue;
     const double rhoA = ps.rho(a);
     double s = 0.0;
     nb.forEachNeighbour(a, [&](int b, const Vec<Dim>&, double, const Vec<Dim>& g) {
@@ -304,7 +306,8 @@ void laplacian(const Neighbourhood<Dim>& nb, const ScalarView& p, ScalarView out
   template void summationDensity<D>(const Neighbourhood<D>&, ScalarView);                        \
   template void renormalisation<D>(const Neighbourhood<D>&, TensorView<D>);                      \
   template void divergence<D>(const Neighbourhood<D>&, const VectorView<D>&, DivergenceForm,     \
-                              const TensorView<D>&, ScalarView);                                 \
+                              const TensorView<D>&, ScalarView, const std::vector<unsigned char>*, \
+                              unsigned char);                                                    \
   template void gradient<D>(const Neighbourhood<D>&, const ScalarView&, GradientForm,            \
                             GradientForm, const std::vector<unsigned char>&,                     \
                             const TensorView<D>&, VectorView<D>, bool, bool);                    \

@@ -58,10 +58,12 @@ void summationDensity(const Neighbourhood<Dim>& nb, ScalarView out);
 template <int Dim>
 void renormalisation(const Neighbourhood<Dim>& nb, TensorView<Dim> L);
 
-// Divergence of u. `L` is needed for DivergenceForm::Corrected only.
+// Divergence of u. `L` is needed for DivergenceForm::Corrected only. With `rows`, only the rows
+// a where rows[a] == select are computed (the others of `out` are left as they are).
 template <int Dim>
 void divergence(const Neighbourhood<Dim>& nb, const VectorView<Dim>& u, DivergenceForm form,
-                const TensorView<Dim>& L, ScalarView out);
+                const TensorView<Dim>& L, ScalarView out, const std::vector<unsigned char>* rows = nullptr,
+                unsigned char select = 1);
 
 // Gradient of p: `bulk` everywhere, `surface` where surfaceMask[a] != 0 (the particles the
 // free-surface condition corrects); mask may be empty. `L` for GradientForm::Corrected only.

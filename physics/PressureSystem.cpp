@@ -18,13 +18,13 @@ void buildPressureGraph(const NeighbourList& list, PressureSystem& sys) {
   const int* nbr = list.indices.data();
   int* col = cols.data();
   const std::size_t* ptr = rowPtr.data();
-  const int* offsets = list.offsets.data();
+  const std::size_t* offsets = list.offsets.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < n; ++a) {
     // Neighbours are sorted: insert a at its place.
     std::size_t k = ptr[a];
     bool placed = false;
-    for (int j = offsets[a]; j < offsets[a + 1]; ++j) {
+    for (std::size_t j = offsets[a]; j < offsets[a + 1]; ++j) {
       if (!placed && nbr[j] > static_cast<int>(a)) { col[k++] = static_cast<int>(a); placed = true; }
       col[k++] = nbr[j];
     }

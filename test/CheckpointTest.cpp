@@ -117,11 +117,14 @@ TEST_F(Checkpoint, RestartedRunWithPreconditionerReuseMatchesTheUninterruptedRun
 }
 
 // Reuse = 3 and a restart at step 20, between two set-ups (18 and 21): the resumed run sets up at
-// step 20 where the uninterrupted one applies step 18's. Both solve every step to the tolerance
-// (1e-8 relative residual), so over the 20 steps after the restart the runs may drift apart by at
-// most about 20 x 1e-8, not more (measured: 8e-13).
+// step 20 where the uninterrupted one applies step 18's. Both solve every step to the solver's
+// relative-residual tolerance, so over the 20 steps after the restart the runs may drift apart by
+// about 20 tolerances, not more (measured: 8e-13 with the tolerance 1e-8).
 TEST_F(Checkpoint, RestartedRunBetweenPreconditionerSetUpsDiffersOnlyByTheSolverTolerance) {
-  checkRestartMatches(smallDamBreak("0.0073", {"Linear Solver/Preconditioner Reuse=3"}), 20 * 1e-8);
+  const auto scene = smallDamBreak("0.0073", {"Linear Solver/Preconditioner Reuse=3"});
+  const double tolerance =
+      scene.params->sublist("Linear Solver").sublist("Solver Parameters").get<double>("Convergence Tolerance");
+  checkRestartMatches(scene, 20 * tolerance);
 }
 
 // Settling: the checkpoint is written at t < 0 (step 20 of 2.5e-4 s from t = -0.0075) and the

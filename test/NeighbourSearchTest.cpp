@@ -30,7 +30,7 @@ void expectSameAsBruteForce(const std::vector<Vec<Dim>>& pts, const Domain<Dim>&
   std::size_t total = 0;
   for (std::size_t a = 0; a < list.rows(); ++a) {
     ASSERT_EQ(list.count(a), ref.count(a)) << "particle " << a;
-    for (int k = list.offsets(a); k < list.offsets(a + 1); ++k)
+    for (std::size_t k = list.offsets(a); k < list.offsets(a + 1); ++k)
       EXPECT_EQ(list.indices(k), ref.indices(k));
     total += list.count(a);
   }

@@ -242,6 +242,30 @@ TEST(Operators, OneAndTwoThreadsAgree) {
 // D(u)_a. The non-conservative divergence (Eq. 11) and the symmetric gradient (Eq. 5) are such a
 // pair on any particle set, truncated supports at the patch's edges included; the renormalised
 // divergence (the default, for its accuracy) is not.
+// The row selection computes exactly the selected rows, in the form asked for, and leaves the
+// others as they were: one sweep gives each row its own form (fluid Corrected, solids plain).
+TEST(Operators, DivergenceOnSelectedRowsComputesThoseRowsOnly) {
+  const Patch<2> patch(0.05);
+  const std::size_t n = patch.ps.size();
+  VectorView<2> u("u", n);
+  for (std::size_t a = 0; a < n; ++a) {
+    u(a, 0) = std::sin(3.0 * patch.ps.x(a, 1));
+    u(a, 1) = patch.ps.x(a, 0) * patch.ps.x(a, 0);
+  }
+  TensorView<2> L("L", n);
+  renormalisation<2>(patch.nb(), L);
+  ScalarView corrected("corrected", n), plain("plain", n), mixed("mixed", n);
+  divergence<2>(patch.nb(), u, DivergenceForm::Corrected, L, corrected);
+  divergence<2>(patch.nb(), u, DivergenceForm::NonConservative, L, plain);
+  std::vector<unsigned char> rows(n);
+  for (std::size_t a = 0; a < n; ++a) rows[a] = a % 3 == 0;
+  Kokkos::deep_copy(mixed, -7.0);
+  divergence<2>(patch.nb(), u, DivergenceForm::Corrected, L, mixed, &rows, 0);
+  for (std::size_t a = 0; a < n; ++a) EXPECT_EQ(mixed(a), rows[a] ? -7.0 : corrected(a)) << a;
+  divergence<2>(patch.nb(), u, DivergenceForm::NonConservative, L, mixed, &rows, 1);
+  for (std::size_t a = 0; a < n; ++a) EXPECT_EQ(mixed(a), rows[a] ? plain(a) : corrected(a)) << a;
+}
+
 TEST(Operators, NonConservativeDivergenceIsTheAdjointOfTheSymmetricGradient) {
   const Patch<2> patch(0.05, 0.2);
   const auto& ps = patch.ps;

@@ -58,7 +58,7 @@ TEST(PressureSystem, SymmetricWithEveryFreeSurfaceVariantAndConsistentRows) {
         EXPECT_EQ(diag, 1.0);
       } else {
         bool touchesDirichlet = false;
-        for (int e = list.offsets(a); e < list.offsets(a + 1); ++e)
+        for (std::size_t e = list.offsets(a); e < list.offsets(a + 1); ++e)
           touchesDirichlet |= rows[list.indices(e)] == SurfaceRow::Dirichlet;
         if (!touchesDirichlet) {
           EXPECT_NEAR(rowSum, 0.0, 1e-9 * std::abs(diag)) << a;

@@ -102,7 +102,8 @@ class PressureProjection : public Module<Dim> {
   std::vector<unsigned char> wallWet_;
   bool needsL_ = false;
   TensorView<Dim> L_;
-  ScalarView div_, wallDiv_;
+  ScalarView div_;
+  std::vector<unsigned char> solidRow_;  // solid PPE rows, whose divergence takes the Wall Divergence form
   VectorView<Dim> gradP_;
   std::vector<SurfaceRow> rows_;
   std::vector<unsigned char> mask_;

@@ -134,20 +134,26 @@ void PressureProjection<Dim>::rightHandSide(StepContext<Dim>& ctx) {
   }
   if (div_.extent(0) != n) div_ = ScalarView("div u*", n);
   if (extrapolateWalls_) extrapolatedWalls(ctx);
-  divergence<Dim>(nb, ps.v, divergence_, L_, div_);
+  // Laplacian solid rows (walls and bodies): the one-sided support of the outer layers makes the
+  // renormalised divergence meaningless there, so solids take the plain form with their own
+  // (zero or rigid) velocity (or none: no divergence inside a solid). Each row is computed once,
+  // in its own form.
+  const bool solidForm = !extrapolateWalls_ && wallDivergence_ != WallDivergence::SameAsFluid;
+  if (solidForm) {
+    solidRow_.resize(n);
+    for (std::size_t a = 0; a < n; ++a) solidRow_[a] = solidInPpe(ps.kindOf(a), passiveBodies_);
+  }
+  divergence<Dim>(nb, ps.v, divergence_, L_, div_, solidForm ? &solidRow_ : nullptr, 0);
   if (extrapolateWalls_)  // solids keep their own velocity (walls at rest, bodies rigid)
     for (std::size_t a = 0; a < n; ++a)
       if (solidInPpe(ps.kindOf(a), passiveBodies_))
         for (int d = 0; d < Dim; ++d) ps.v(a, d) = solidV_(a, d);
-  // Laplacian solid rows (walls and bodies): the one-sided support of the outer layers makes the
-  // renormalised divergence meaningless there, so solids take the plain form with their own
-  // (zero or rigid) velocity (or none: no divergence inside a solid).
-  if (!extrapolateWalls_ && wallDivergence_ != WallDivergence::SameAsFluid) {
-    if (wallDiv_.extent(0) != n) wallDiv_ = ScalarView("wall div", n);
+  if (solidForm) {
     if (wallDivergence_ == WallDivergence::NonConservative)
-      divergence<Dim>(nb, ps.v, DivergenceForm::NonConservative, L_, wallDiv_);
-    for (std::size_t a = 0; a < n; ++a)
-      if (solidInPpe(ps.kindOf(a), passiveBodies_)) div_(a) = wallDivergence_ == WallDivergence::Zero ? 0.0 : wallDiv_(a);
+      divergence<Dim>(nb, ps.v, DivergenceForm::NonConservative, L_, div_, &solidRow_, 1);
+    else
+      for (std::size_t a = 0; a < n; ++a)
+        if (solidRow_[a]) div_(a) = 0.0;
   }
 }
 
