@@ -3,7 +3,7 @@
 
 Cases (each one plunge run, wrapped in /usr/bin/time for the peak resident memory):
   dam40   examples/dam_break at L/40 (dx 0.00365, 4 658 particles) to t = 0.3 s, 2 threads
-  dam80   the same at L/80 (dx 0.001825, 18 216 particles), 2 threads
+  dam80   the same at L/80 (dx 0.001825, 15 698 particles), 2 threads
   tank3d  benchmarks/tank3d.xml (238 000 particles, 3D) for 5 steps, 1 thread
 
 Per run: wall time, steps, particle-steps per second per core (particles x steps / wall / threads),
