@@ -172,6 +172,12 @@ struct PressureSolver::Impl {
   RCP<Belos::SolverManager<SC, MV, OP>> belos;
   std::unique_ptr<PressureSolver> fallback;  // On Failure = Fallback
 
+  std::string name() const {
+    std::string prec = params.get<std::string>("Preconditioner Package");
+    if (prec == "Ifpack2") prec += " " + params.get<std::string>("Preconditioner Type");
+    return "Belos " + params.get<std::string>("Solver Type") + " + " + prec;
+  }
+
   // True when the maps were rebuilt.
   bool updateMaps(const GlobalIdView& gid, std::size_t nRows, std::size_t nCols) {
     if (!rowMap.is_null() && rowMap->getNodeNumElements() == nRows && mapGids.size() == nCols &&
@@ -321,12 +327,7 @@ PressureSolver::PressureSolver(const ParameterList& params) : impl_(new Impl) {
 PressureSolver::~PressureSolver() = default;
 
 std::string PressureSolver::description() const {
-  const ParameterList& p = impl_->params;
-  std::string prec = p.get<std::string>("Preconditioner Package");
-  if (prec == "Ifpack2") prec += " " + p.get<std::string>("Preconditioner Type");
-  std::string d = "Belos " + p.get<std::string>("Solver Type") + " + " + prec;
-  if (impl_->fallback) d += " (fallback: " + impl_->fallback->description() + ")";
-  return d;
+  return impl_->fallback ? impl_->name() + " (fallback: " + impl_->fallback->description() + ")" : impl_->name();
 }
 
 SolveReport PressureSolver::solve(const PressureSystem& sys, const GlobalIdView& gid, ScalarView p, long long solveIndex) {
@@ -340,12 +341,12 @@ SolveReport PressureSolver::solve(const PressureSystem& sys, const GlobalIdView&
     report = m.attempt(sys, gid, p, solveIndex);
     if (report.converged) return report;
     std::ostringstream msg;
-    msg << "pressure solve did not converge (" << description() << "): " << report.iterations
+    msg << "pressure solve did not converge (" << m.name() << "): " << report.iterations
         << " iterations, relative residual " << report.relativeResidual << " > tolerance " << report.tolerance;
     failure = msg.str();
   } catch (const std::exception& e) {  // a Krylov breakdown (e.g. CG's non-positive p^T A p)
     if (!m.fallback) throw;
-    failure = "pressure solve failed (" + description() + "): " + lastLine(e.what());
+    failure = "pressure solve failed (" + m.name() + "): " + lastLine(e.what());
   }
   if (onFailure == "Error") throw std::runtime_error(failure);
   if (onFailure == "Warn") {
