@@ -4,7 +4,7 @@
      lambda_max (10 steps) fell short on a drop at twice the example's strain rate, the polynomial
      went negative at the top of the spectrum and CG stopped with "non-positive p^T A p" (step 336),
      where unpreconditioned CG finished. Preconditioner Reuse 5: the hierarchy is set up at every
-     fifth step and applied to the four between (dam break at L/40: 16.3 s -> 12 s, 12.5 PPE
+     fifth step and applied to the four between (dam break at L/40, tolerance 1e-8: 16.3 s -> 12.6 s, 12.5 PPE
      iterations instead of 10.6; benchmarks/README.md). Tolerance 1e-7 (was 1e-8): 13 % fewer
      iterations; of the validation results only Taylor-Green's decay-rate error moves, 0.63 -> 0.56 %
      (1e-6 would save 26 % and move it to 0.41 %: the solver's error no longer small beside the
