@@ -30,6 +30,7 @@ import argparse
 import csv
 import json
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -128,6 +129,7 @@ class Case:
         self.marker = os.path.join(self.dir, "study_case.json")
         self.cmd = [plunge, "run", scene, "--output", self.dir] + [a for s in sets for a in ("--set", s)]
         self.status, self.error, self.wall_s, self.progress = "pending", "", float("nan"), ""
+        self.fallback_steps = 0  # steps whose PPE the Linear Solver's Fallback solved (On Failure = Fallback)
         self.proc = None
 
     def finished(self):
@@ -139,6 +141,7 @@ class Case:
         if m.get("cmd") != self.cmd:
             return False
         self.status, self.error, self.wall_s = m["status"], m.get("error", ""), m.get("wall_s", float("nan"))
+        self.fallback_steps = m.get("fallback_steps", 0)
         return True
 
     def start(self, threads):
@@ -186,6 +189,8 @@ class Case:
         self.wall_s = time.time() - self.t0
         ok = rc == 0 and any("run finished" in l for l in self.tail)
         self.status = "ok" if ok else "failed"
+        counted = [re.search(r"(\d+) steps solved by the fallback solver", l) for l in self.tail]
+        self.fallback_steps = next((int(m.group(1)) for m in counted if m), 0)
         if not ok:
             # "plunge: run failed at step N (t = ...): <where>" and the exception's last line (before
             # "last good state written ..."), or plunge's one-line error.
@@ -195,7 +200,8 @@ class Case:
             reason = last[-1] if last else ""
             self.error = " ".join(dict.fromkeys(p for p in (failed, reason) if p)) + f" (exit status {rc})"
         with open(self.marker, "w") as f:
-            json.dump({"cmd": self.cmd, "status": self.status, "error": self.error, "wall_s": self.wall_s}, f)
+            json.dump({"cmd": self.cmd, "status": self.status, "error": self.error, "wall_s": self.wall_s,
+                       "fallback_steps": self.fallback_steps}, f)
         self.proc = None
         return True
 
@@ -326,7 +332,7 @@ def strip(case_dir, m, path):
 
 
 SUMMARY_COLUMNS = [
-    "case", "status", "error", "run_time_s", "D", "dx", "peak_pressure", "t_peak", "p_1ms", "p_5ms",
+    "case", "status", "error", "run_time_s", "fallback_steps", "D", "dx", "peak_pressure", "t_peak", "p_1ms", "p_5ms",
     "penetration_5ms", "penetration_10ms", "penetration_20ms", "penetration_40ms",
     "vy_5ms", "vy_10ms", "vy_20ms", "vy_40ms", "seal_time", "seal_depth", "seal_x", "seal_type",
     "seal_to_body", "vy_at_seal", "body_top_depth_at_seal", "transferred_at_seal", "body_ke_at_seal", "ke0",
@@ -401,7 +407,8 @@ def main():
 
     results, rows = {}, []
     for c in every:
-        row = {"case": c.name, "status": c.status, "error": c.error, "run_time_s": c.wall_s}
+        row = {"case": c.name, "status": c.status, "error": c.error, "run_time_s": c.wall_s,
+               "fallback_steps": c.fallback_steps}
         if c.status == "ok":
             try:
                 h, m = water_entry.analyse(c.dir)

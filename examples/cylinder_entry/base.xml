@@ -60,10 +60,16 @@
     <Parameter name="Maximum Time Step" type="double" value="1.0e-4"/>
   </ParameterList>
   <ParameterList name="Linear Solver">
-    <!-- MueLu with GMRES, not CG: near the seal the pressure matrix can lose positive definiteness
-         (the wide tank at D/20 broke CG down at step 972; GMRES went on). -->
+    <!-- CG + MueLu. CG broke down near the seal (the wide tank at D/20, step 972) while MueLu smoothed
+         with Chebyshev, whose V-cycle can be indefinite; with the preset's symmetric Gauss-Seidel the
+         same run passes the seal with CG alone (README). A step CG still cannot solve is solved
+         again by GMRES + MueLu and reported. -->
     <Parameter name="Include" type="string" value="cg-muelu.xml"/>
-    <Parameter name="Solver Type" type="string" value="GMRES"/>
+    <Parameter name="On Failure" type="string" value="Fallback"/>
+    <ParameterList name="Fallback">
+      <Parameter name="Include" type="string" value="cg-muelu.xml"/>
+      <Parameter name="Solver Type" type="string" value="GMRES"/>
+    </ParameterList>
   </ParameterList>
   <ParameterList name="Output">
     <Parameter name="Directory" type="string" value="output/cylinder_entry"/>
