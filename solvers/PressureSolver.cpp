@@ -148,6 +148,15 @@ void checkLinearSolverNames(const ParameterList& ls, const std::string& source) 
       throw InputError(source + ": parameter 'Linear Solver/Preconditioner Type' = " + prec +
                        ": Ifpack2 does not know this preconditioner. Allowed: " + joined(ifpack2Names()));
   }
+  // MueLu's own reuse keeps products of the old matrix's graph (Tpetra's matrix-matrix reuse), which
+  // fails once particles move (measured: at step 2 of the dam break with tP and RP).
+  const ParameterList& pp = ls.sublist("Preconditioner Parameters");
+  if (ls.get<std::string>("Preconditioner Package") == "MueLu" && pp.isType<std::string>("reuse: type") &&
+      pp.get<std::string>("reuse: type") != "none")
+    throw InputError(source + ": 'Linear Solver/Preconditioner Parameters/reuse: type' = " +
+                     pp.get<std::string>("reuse: type") +
+                     ": MueLu's reuse needs the matrix graph of its set-up, and the PPE's changes as the particles "
+                     "move. Allowed: none (use 'Linear Solver/Preconditioner Reuse' to set MueLu up less often)");
   if (ls.get<std::string>("On Failure") == "Fallback")
     checkLinearSolverNames(fallbackParameters(ls, source), source + " (Linear Solver/Fallback)");
 }

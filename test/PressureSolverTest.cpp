@@ -225,6 +225,15 @@ TEST(PressureSolver, BadNamesAreClearErrors) {
   });
   EXPECT_NE(msg.find("Preconditioner Package"), std::string::npos) << msg;
   EXPECT_NE(msg.find("MueLu"), std::string::npos) << msg;
+
+  msg = messageOf([] {
+    loadSublistFile(writeTemp("muelu-reuse.xml",
+                              preset("CG", "ILUT", R"(<Parameter name="Preconditioner Package" type="string" value="MueLu"/>
+        <ParameterList name="Preconditioner Parameters"><Parameter name="reuse: type" type="string" value="tP"/></ParameterList>)")));
+  });
+  EXPECT_NE(msg.find("muelu-reuse.xml"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("reuse: type"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("Preconditioner Reuse"), std::string::npos) << msg;
 }
 
 // Preconditioner Reuse = 3: the first solve (index 0) sets the preconditioner up, the next two
