@@ -28,6 +28,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from validation_common import parse_run_log  # noqa: E402  (particles, threads, steps, wall)
 
 CASES = {
     "dam40": dict(scene="examples/dam_break/scene.xml", threads=2,
@@ -57,24 +58,23 @@ def run_case(name, plunge, label, extra_sets, out_root):
     with open(out + ".log", "w") as f:
         f.write(" ".join(cmd) + "\n" + proc.stdout + "\n--- stderr ---\n" + proc.stderr)
     text = proc.stdout
+    info = parse_run_log(text)
     row = {k: "" for k in FIELDS}
     row.update(case=name, label=label, sets="; ".join(extra_sets), load_before=f"{load:.2f}")
-    m = re.search(r"(\d+) particles: .*; (\d+) threads", text)
-    if m:
-        row["particles"], row["threads"] = int(m.group(1)), int(m.group(2))
-    m = re.search(r"run finished: (\d+) steps to t = \S+ s in ([0-9.]+) s wall", text)
+    if info["particles"] is not None:
+        row["particles"], row["threads"] = info["particles"], info["threads"]
     m_rss = re.search(r"maxrss_kb (\d+) cpu_s ([0-9.]+) ([0-9.]+)", proc.stderr)
     if m_rss:
         row["peak_rss_mb"] = f"{int(m_rss.group(1)) / 1024:.0f}"
         row["cpu_s"] = f"{float(m_rss.group(2)) + float(m_rss.group(3)):.2f}"
         if row["particles"]:
             row["bytes_per_particle"] = f"{int(m_rss.group(1)) * 1024 / row['particles']:.0f}"
-    if proc.returncode != 0 or not m:
+    if proc.returncode != 0 or info["wall_s"] is None:
         err = [l for l in proc.stderr.splitlines() if l.strip() and not l.startswith("maxrss")]
         row["status"] = err[-1] if err else f"exit status {proc.returncode}"
         return row
     row["status"] = "ok"
-    steps, wall = int(m.group(1)), float(m.group(2))
+    steps, wall = info["steps"], info["wall_s"]
     row["steps"], row["wall_s"] = steps, f"{wall:.2f}"
     row["particle_steps_per_s_per_core"] = f"{row['particles'] * steps / wall / row['threads']:.3g}"
     for p in PHASES:

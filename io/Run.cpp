@@ -346,13 +346,7 @@ int run(const SceneInput& scene, const RunOptions& options) {
           << '\n';
       if (bodiesCsv.is_open()) writeBodyRows(bodiesCsv, sim);
       if (cavityCsv.is_open() && cavity.due(sim.stepCount())) cavity.writeRow(cavityCsv, sim);
-      total.neighbours += d.timings.neighbours;
-      total.predictor += d.timings.predictor;
-      total.assembly += d.timings.assembly;
-      total.matrix += d.timings.matrix;
-      total.precond += d.timings.precond;
-      total.solve += d.timings.solve;
-      total.other += d.timings.other;
+      total += d.timings;
       iterSum += d.ppeIterations;
       iterMax = std::max(iterMax, d.ppeIterations);
       if (!d.ppeFallback.empty()) {

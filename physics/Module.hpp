@@ -33,6 +33,16 @@ enum class Stage {
 struct StepTimings {
   double neighbours = 0, predictor = 0, assembly = 0, matrix = 0, precond = 0, solve = 0, other = 0;
   double total() const { return neighbours + predictor + assembly + matrix + precond + solve + other; }
+  StepTimings& operator+=(const StepTimings& t) {
+    neighbours += t.neighbours;
+    predictor += t.predictor;
+    assembly += t.assembly;
+    matrix += t.matrix;
+    precond += t.precond;
+    solve += t.solve;
+    other += t.other;
+    return *this;
+  }
 };
 
 // Everything a module sees during one step.
