@@ -16,14 +16,17 @@ with one table per case.
   /usr/bin/python3 benchmarks/speed.py --label after
   /usr/bin/python3 benchmarks/speed.py --label before --plunge /tmp/build_old/plunge --cases dam40
   /usr/bin/python3 benchmarks/speed.py --label cfl0.4 --cases dam40 --set "Time Stepping/CFL Factor=0.4"
+  /usr/bin/python3 benchmarks/speed.py --label sgs --cases tank3d --solver cg-muelu.xml
 """
 import argparse
+import contextlib
 import csv
 import os
 import re
 import subprocess
 import sys
 import time
+import xml.etree.ElementTree as ET
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -40,27 +43,49 @@ CASES = {
 PHASES = ["neighbour search", "predictor (forces)", "PPE assembly", "PPE matrix (Tpetra)", "preconditioner",
           "Krylov solve", "other"]
 FIELDS = ["case", "label", "particles", "threads", "steps", "wall_s", "cpu_s", "particle_steps_per_s_per_core",
-          "iterations_mean", "iterations_max", "front_deviation_pct", "peak_rss_mb", "bytes_per_particle"] + \
-         [p + " %" for p in PHASES] + ["sets", "load_before", "status"]
+          "iterations_mean", "iterations_max", "fallback_steps", "front_deviation_pct", "peak_rss_mb",
+          "bytes_per_particle"] + [p + " %" for p in PHASES] + ["sets", "load_before", "status"]
 
 
-def run_case(name, plunge, label, extra_sets, out_root):
+@contextlib.contextmanager
+def scene_with_solver(scene, preset):
+    """The scene, or (preset given) a copy beside it whose Linear Solver includes that preset
+    instead (--set cannot replace an Include: it is resolved when the file is read)."""
+    if not preset:
+        yield scene
+        return
+    tree = ET.parse(scene)
+    include = tree.getroot().find("./ParameterList[@name='Linear Solver']/Parameter[@name='Include']")
+    if include is None:
+        raise SystemExit(f"{scene}: no 'Linear Solver/Include' to replace with --solver {preset}")
+    include.set("value", preset)
+    copy = os.path.join(os.path.dirname(scene), f".speed-{os.getpid()}-{os.path.basename(scene)}")
+    tree.write(copy)
+    try:
+        yield copy
+    finally:
+        os.remove(copy)
+
+
+def run_case(name, plunge, label, extra_sets, out_root, solver=None):
     case = CASES[name]
     out = os.path.join(out_root, f"{name}-{label}")
-    cmd = ["/usr/bin/time", "-f", "maxrss_kb %M cpu_s %U %S", plunge, "run", os.path.join(ROOT, case["scene"]), "--output", out]
-    for s in case["sets"] + extra_sets:
-        cmd += ["--set", s]
-    env = dict(os.environ, OMP_NUM_THREADS=str(case["threads"]))
     load = os.getloadavg()[0]
     t0 = time.time()
-    proc = subprocess.run(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    with scene_with_solver(os.path.join(ROOT, case["scene"]), solver) as scene:
+        cmd = ["/usr/bin/time", "-f", "maxrss_kb %M cpu_s %U %S", plunge, "run", scene, "--output", out]
+        for s in case["sets"] + extra_sets:
+            cmd += ["--set", s]
+        env = dict(os.environ, OMP_NUM_THREADS=str(case["threads"]))
+        proc = subprocess.run(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     print(f"  {name} [{label}]: {time.time() - t0:.1f} s", flush=True)
     with open(out + ".log", "w") as f:
         f.write(" ".join(cmd) + "\n" + proc.stdout + "\n--- stderr ---\n" + proc.stderr)
     text = proc.stdout
     info = parse_run_log(text)
     row = {k: "" for k in FIELDS}
-    row.update(case=name, label=label, sets="; ".join(extra_sets), load_before=f"{load:.2f}")
+    row.update(case=name, label=label, sets="; ".join(([f"solver {solver}"] if solver else []) + extra_sets),
+               load_before=f"{load:.2f}")
     if info["particles"] is not None:
         row["particles"], row["threads"] = info["particles"], info["threads"]
     m_rss = re.search(r"maxrss_kb (\d+) cpu_s ([0-9.]+) ([0-9.]+)", proc.stderr)
@@ -84,6 +109,8 @@ def run_case(name, plunge, label, extra_sets, out_root):
     mi = re.search(r"PPE iterations: mean ([0-9.]+), max (\d+)", text)
     if mi:
         row["iterations_mean"], row["iterations_max"] = mi.group(1), mi.group(2)
+        mfb = re.search(r"(\d+) steps solved by the fallback solver", text)
+        row["fallback_steps"] = mfb.group(1) if mfb else "0"
     if case["front"]:
         c = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "examples/dam_break/compare.py"), out],
                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -101,7 +128,7 @@ def write_tables(csv_path, md_path):
              "(load_before is the 1-minute load average before the run); cpu_s (user + system, all "
              "threads) is less sensitive to other load. Phases are % of the step's timed total.", ""]
     cols = ["label", "sets", "particles", "threads", "steps", "wall_s", "cpu_s", "particle_steps_per_s_per_core",
-            "iterations_mean", "iterations_max", "front_deviation_pct", "peak_rss_mb", "bytes_per_particle"] + \
+            "iterations_mean", "iterations_max", "fallback_steps", "front_deviation_pct", "peak_rss_mb", "bytes_per_particle"] + \
            [p + " %" for p in PHASES] + ["load_before", "status"]
     for case in CASES:
         sel = [r for r in rows if r["case"] == case]
@@ -120,6 +147,7 @@ def main():
     ap.add_argument("--label", required=True, help="the row's name in the tables (e.g. before, after)")
     ap.add_argument("--plunge", default=os.path.join(ROOT, "build", "plunge"))
     ap.add_argument("--set", action="append", default=[], help="an override for every case")
+    ap.add_argument("--solver", help="a solver preset (parameter-lists/) to include instead of the scene's")
     ap.add_argument("--out", default=os.path.join(HERE, "results"))
     ap.add_argument("--runs", default=os.path.join(ROOT, "output", "benchmarks", "speed"))
     args = ap.parse_args()
@@ -127,7 +155,7 @@ def main():
     csv_path = os.path.join(args.out, "speed.csv")
     new = not os.path.exists(csv_path)
     for name in args.cases:
-        row = run_case(name, args.plunge, args.label, args.set, args.runs)
+        row = run_case(name, args.plunge, args.label, args.set, args.runs, args.solver)
         with open(csv_path, "a", newline="") as f:
             w = csv.DictWriter(f, fieldnames=FIELDS)
             if new:

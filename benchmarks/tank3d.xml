@@ -35,7 +35,7 @@
     <Parameter name="Maximum Steps" type="int" value="5"/>
   </ParameterList>
   <ParameterList name="Linear Solver">
-    <Parameter name="Include" type="string" value="cg-muelu.xml"/>
+    <Parameter name="Include" type="string" value="cg-muelu-chebyshev.xml"/>
   </ParameterList>
   <ParameterList name="Output">
     <Parameter name="Directory" type="string" value="output/benchmarks/tank3d"/>

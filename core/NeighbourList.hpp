@@ -9,7 +9,8 @@ namespace plunge {
 
 struct NeighbourList {
   OffsetView offsets;  // size nRows + 1 (64-bit: the pair count passes 2^31 near 3e7 particles in 3D)
-  IntView indices;  // local particle indices (owned or ghost)
+  IntView indices;  // local particle indices (owned or ghost): the first entries of `storage`
+  IntView storage;  // kept over rebuilds (firstEntries), so that a step allocates nothing
   double radius = 0.0;
 
   std::size_t rows() const { return offsets.extent(0) == 0 ? 0 : offsets.extent(0) - 1; }

@@ -113,7 +113,7 @@ void NeighbourSearch<Dim>::build(const ParticleSet<Dim>& ps, NeighbourList& list
   };
 
   list.radius = radius_;
-  list.offsets = OffsetView("neighbour offsets", nRows + 1);
+  if (list.offsets.extent(0) != nRows + 1) list.offsets = OffsetView("neighbour offsets", nRows + 1);
   std::size_t* offsets = list.offsets.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < nRows; ++a) {
@@ -123,8 +123,7 @@ void NeighbourSearch<Dim>::build(const ParticleSet<Dim>& ps, NeighbourList& list
   }
   offsets[0] = 0;
   for (std::size_t a = 0; a < nRows; ++a) offsets[a + 1] += offsets[a];
-  list.indices = IntView(Kokkos::view_alloc("neighbour indices", Kokkos::WithoutInitializing),
-                         offsets[nRows]);
+  list.indices = firstEntries(list.storage, offsets[nRows], "neighbour indices");
   int* idx = list.indices.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t a = 0; a < nRows; ++a) {

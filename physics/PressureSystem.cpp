@@ -11,10 +11,12 @@ namespace plunge {
 
 void buildPressureGraph(const NeighbourList& list, PressureSystem& sys) {
   const std::size_t n = list.rows();
-  OffsetView rowPtr(Kokkos::view_alloc("pressure rowPtr", Kokkos::WithoutInitializing), n + 1);
+  PressureSystem::Storage& next = sys.spare;
+  if (!next.unused()) next = PressureSystem::Storage{};  // a matrix still views it: it is the matrix's now
+  OffsetView rowPtr = firstEntries(next.rowPtr, n + 1, "pressure rowPtr");
   rowPtr(0) = 0;
   for (std::size_t a = 0; a < n; ++a) rowPtr(a + 1) = rowPtr(a) + list.count(a) + 1;
-  IntView cols(Kokkos::view_alloc("pressure cols", Kokkos::WithoutInitializing), rowPtr(n));
+  IntView cols = firstEntries(next.cols, rowPtr(n), "pressure cols");
   const int* nbr = list.indices.data();
   int* col = cols.data();
   const std::size_t* ptr = rowPtr.data();
@@ -37,7 +39,8 @@ void buildPressureGraph(const NeighbourList& list, PressureSystem& sys) {
   if (unchanged) return;
   sys.rowPtr = rowPtr;
   sys.cols = cols;
-  sys.values = ScalarView(Kokkos::view_alloc("pressure values", Kokkos::WithoutInitializing), cols.extent(0));
+  sys.values = firstEntries(next.values, cols.extent(0), "pressure values");
+  std::swap(sys.current, sys.spare);
 }
 
 template <int Dim>

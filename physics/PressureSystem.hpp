@@ -21,12 +21,24 @@ struct PressureSystem {
   ScalarView values;
   ScalarView rhs;
 
+  // Where the graph's arrays live (rowPtr, cols and values are their first entries): the current
+  // graph's, and a spare that the next changed graph is built in, so that a step allocates only
+  // when a matrix still views the spare (the preconditioner's, set up two graphs ago).
+  struct Storage {
+    OffsetView rowPtr;
+    IntView cols;
+    ScalarView values;
+    bool unused() const { return rowPtr.use_count() <= 1 && cols.use_count() <= 1 && values.use_count() <= 1; }
+  };
+  Storage current, spare;
+
   std::size_t rows() const { return rowPtr.extent(0) == 0 ? 0 : rowPtr.extent(0) - 1; }
 };
 
 // Graph: row a holds a and its neighbours, sorted. New views only where the structure changed
-// (a matrix built on the old views keeps them); an unchanged graph keeps its views, so the solver
-// knows it by their addresses and the values assembled into them are its matrix's values.
+// (in the spare storage; a matrix built on the old views keeps them); an unchanged graph keeps its
+// views, so the solver knows it by their addresses and the values assembled into them are its
+// matrix's values.
 void buildPressureGraph(const NeighbourList& list, PressureSystem& sys);
 
 // Values of A from the current positions. `surface` comes from FreeSurfaceCondition::classify:

@@ -8,6 +8,7 @@
 #include <BelosTpetraAdapter.hpp>
 #include <Ifpack2_Factory.hpp>
 #include <MueLu_CreateTpetraPreconditioner.hpp>
+#include <Teuchos_ParameterListExceptions.hpp>
 #include <Teuchos_StandardParameterEntryValidators.hpp>
 #include <Tpetra_Core.hpp>
 #include <Tpetra_CrsMatrix.hpp>
@@ -50,6 +51,20 @@ std::string lastLine(const std::string& text) {
   while (std::getline(in, line))
     if (line.find_first_not_of(" \t") != std::string::npos) last = line;
   return last;
+}
+
+// "Error, the parameter {...}\nin the parameter (sub)list ...\nwas not found ..." on one line.
+std::string firstParagraph(const std::string& text) {
+  std::string paragraph, line;
+  std::istringstream in(text);
+  while (std::getline(in, line)) {
+    if (line.find_first_not_of(" \t") == std::string::npos) {
+      if (!paragraph.empty()) break;
+      continue;
+    }
+    paragraph += (paragraph.empty() ? "" : " ") + line;
+  }
+  return paragraph;
 }
 
 std::string joined(const std::vector<std::string>& v) {
@@ -353,6 +368,9 @@ SolveReport PressureSolver::solve(const PressureSystem& sys, const GlobalIdView&
     msg << "pressure solve did not converge (" << m.name() << "): " << report.iterations
         << " iterations, relative residual " << report.relativeResidual << " > tolerance " << report.tolerance;
     failure = msg.str();
+  } catch (const Teuchos::Exceptions::InvalidParameter& e) {
+    // Ifpack2 or MueLu rejected a parameter at set-up: bad input, not a step to solve otherwise.
+    throw InputError("'Linear Solver/Preconditioner Parameters' (" + m.name() + "): " + firstParagraph(e.what()));
   } catch (const std::exception& e) {  // a Krylov breakdown (e.g. CG's non-positive p^T A p)
     if (!m.fallback) throw;
     failure = "pressure solve failed (" + m.name() + "): " + lastLine(e.what());

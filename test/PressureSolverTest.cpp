@@ -174,6 +174,28 @@ TEST(PressureSolver, AFailedSolveIsSolvedAgainByTheFallback) {
   EXPECT_LT(diff / scale, 1e-6);
 }
 
+// A parameter that Ifpack2 or MueLu rejects at set-up is bad input: an InputError naming it, not a
+// step handed to the fallback solver (which would hide the typo behind a warning per step).
+TEST(PressureSolver, APreconditionerParameterRejectedAtSetUpIsAnInputErrorNotAFallback) {
+  Teuchos::ParameterList params = *linearSolverValidParameters();
+  params.set("Solver Type", "CG");
+  params.set("Preconditioner Package", "MueLu");
+  Teuchos::ParameterList& muelu = params.sublist("Preconditioner Parameters");
+  muelu.set("coarse: max size", 50);  // two levels at least: the fine level has a smoother
+  muelu.set("smoother: type", "RELAXATION");
+  muelu.sublist("smoother: params").set("chebyshev: degree", 2);
+  params.set("On Failure", "Fallback");
+  params.sublist("Fallback").set("Solver Type", "GMRES");
+  std::string msg;
+  try {
+    test::solvePoissonBall<2>(0.05, FreeSurfaceSettings{}, params);
+  } catch (const InputError& e) {
+    msg = e.what();
+  }
+  EXPECT_NE(msg.find("Linear Solver/Preconditioner Parameters"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("chebyshev: degree"), std::string::npos) << msg;
+}
+
 TEST(PressureSolver, AFallbackWithoutItsSolverOrWithAFallbackOfItsOwnIsAnError) {
   std::string msg = messageOf([] {
     loadSublistFile(writeTemp("no-fallback.xml", preset("CG", "ILUT", R"(<Parameter name="On Failure" type="string" value="Fallback"/>)")));
