@@ -17,6 +17,7 @@ with one table per case.
   /usr/bin/python3 benchmarks/speed.py --label before --plunge /tmp/build_old/plunge --cases dam40
   /usr/bin/python3 benchmarks/speed.py --label cfl0.4 --cases dam40 --set "Time Stepping/CFL Factor=0.4"
   /usr/bin/python3 benchmarks/speed.py --label sgs --cases tank3d --solver cg-muelu.xml
+  /usr/bin/python3 benchmarks/speed.py --label after --cases tank3d --memory   # + the peak's largest arrays
 """
 import argparse
 import contextlib
@@ -44,7 +45,7 @@ PHASES = ["neighbour search", "predictor (forces)", "PPE assembly", "PPE matrix 
           "Krylov solve", "other"]
 FIELDS = ["case", "label", "particles", "threads", "steps", "wall_s", "cpu_s", "particle_steps_per_s_per_core",
           "iterations_mean", "iterations_max", "fallback_steps", "front_deviation_pct", "peak_rss_mb",
-          "bytes_per_particle"] + [p + " %" for p in PHASES] + ["sets", "load_before", "status"]
+          "bytes_per_particle"] + [p + " %" for p in PHASES] + ["sets", "load_before", "status", "kokkos_peak"]
 
 
 @contextlib.contextmanager
@@ -67,7 +68,26 @@ def scene_with_solver(scene, preset):
         os.remove(copy)
 
 
-def run_case(name, plunge, label, extra_sets, out_root, solver=None):
+def kokkos_memory_tool(out_root):
+    """benchmarks/kokkos_memory.cpp built into the runs folder (a Kokkos Tools library)."""
+    lib = os.path.join(out_root, "libkokkos_memory.so")
+    src = os.path.join(HERE, "kokkos_memory.cpp")
+    if not os.path.exists(lib) or os.path.getmtime(lib) < os.path.getmtime(src):
+        os.makedirs(out_root, exist_ok=True)
+        subprocess.run(["g++", "-O2", "-shared", "-fPIC", "-o", lib, src], check=True)
+    return lib
+
+
+def kokkos_peak(stderr):
+    """'total 172 MB: pressure values 65, pressure cols 33, ...' (the five largest) or ''."""
+    total = re.search(r"kokkos memory peak: ([0-9.]+) MB", stderr)
+    if not total:
+        return ""
+    parts = re.findall(r"kokkos memory\s+([0-9.]+) MB  (.+)", stderr)[:5]
+    return f"total {float(total.group(1)):.0f} MB: " + ", ".join(f"{l} {float(b):.0f}" for b, l in parts)
+
+
+def run_case(name, plunge, label, extra_sets, out_root, solver=None, memory=False):
     case = CASES[name]
     out = os.path.join(out_root, f"{name}-{label}")
     load = os.getloadavg()[0]
@@ -77,6 +97,8 @@ def run_case(name, plunge, label, extra_sets, out_root, solver=None):
         for s in case["sets"] + extra_sets:
             cmd += ["--set", s]
         env = dict(os.environ, OMP_NUM_THREADS=str(case["threads"]))
+        if memory:
+            env["KOKKOS_PROFILE_LIBRARY"] = kokkos_memory_tool(out_root)
         proc = subprocess.run(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     print(f"  {name} [{label}]: {time.time() - t0:.1f} s", flush=True)
     with open(out + ".log", "w") as f:
@@ -85,7 +107,7 @@ def run_case(name, plunge, label, extra_sets, out_root, solver=None):
     info = parse_run_log(text)
     row = {k: "" for k in FIELDS}
     row.update(case=name, label=label, sets="; ".join(([f"solver {solver}"] if solver else []) + extra_sets),
-               load_before=f"{load:.2f}")
+               load_before=f"{load:.2f}", kokkos_peak=kokkos_peak(proc.stderr))
     if info["particles"] is not None:
         row["particles"], row["threads"] = info["particles"], info["threads"]
     m_rss = re.search(r"maxrss_kb (\d+) cpu_s ([0-9.]+) ([0-9.]+)", proc.stderr)
@@ -129,7 +151,7 @@ def write_tables(csv_path, md_path):
              "threads) is less sensitive to other load. Phases are % of the step's timed total.", ""]
     cols = ["label", "sets", "particles", "threads", "steps", "wall_s", "cpu_s", "particle_steps_per_s_per_core",
             "iterations_mean", "iterations_max", "fallback_steps", "front_deviation_pct", "peak_rss_mb", "bytes_per_particle"] + \
-           [p + " %" for p in PHASES] + ["load_before", "status"]
+           [p + " %" for p in PHASES] + ["load_before", "status", "kokkos_peak"]
     for case in CASES:
         sel = [r for r in rows if r["case"] == case]
         if not sel:
@@ -148,6 +170,8 @@ def main():
     ap.add_argument("--plunge", default=os.path.join(ROOT, "build", "plunge"))
     ap.add_argument("--set", action="append", default=[], help="an override for every case")
     ap.add_argument("--solver", help="a solver preset (parameter-lists/) to include instead of the scene's")
+    ap.add_argument("--memory", action="store_true",
+                    help="name the largest arrays at the peak of Kokkos memory (benchmarks/kokkos_memory.cpp)")
     ap.add_argument("--out", default=os.path.join(HERE, "results"))
     ap.add_argument("--runs", default=os.path.join(ROOT, "output", "benchmarks", "speed"))
     args = ap.parse_args()
@@ -155,7 +179,7 @@ def main():
     csv_path = os.path.join(args.out, "speed.csv")
     new = not os.path.exists(csv_path)
     for name in args.cases:
-        row = run_case(name, args.plunge, args.label, args.set, args.runs, args.solver)
+        row = run_case(name, args.plunge, args.label, args.set, args.runs, args.solver, args.memory)
         with open(csv_path, "a", newline="") as f:
             w = csv.DictWriter(f, fieldnames=FIELDS)
             if new:

@@ -3,44 +3,75 @@
 #include "physics/Operators.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
 
 namespace plunge {
 
+namespace {
+// Row a of the graph: a's sorted neighbours with a inserted at its place; f(k, column) for the k-th.
+template <class F>
+void forEachRowEntry(const NeighbourList& list, std::size_t a, F&& f) {
+  const int* nbr = list.indices.data();
+  const int self = static_cast<int>(a);
+  std::size_t k = 0;
+  bool placed = false;
+  for (std::size_t j = list.offsets(a); j < list.offsets(a + 1); ++j) {
+    if (!placed && nbr[j] > self) { f(k++, self); placed = true; }
+    f(k++, nbr[j]);
+  }
+  if (!placed) f(k, self);
+}
+
+bool graphMatches(const NeighbourList& list, const PressureSystem& sys) {
+  const std::size_t n = list.rows();
+  if (sys.rows() != n || sys.cols.extent(0) != list.indices.extent(0) + n) return false;
+  const std::size_t* ptr = sys.rowPtr.data();
+  const int* col = sys.cols.data();
+  bool same = true;
+#pragma omp parallel for schedule(static) reduction(&& : same)
+  for (std::size_t a = 0; a < n; ++a) {
+    if (ptr[a + 1] - ptr[a] != static_cast<std::size_t>(list.count(a)) + 1) { same = false; continue; }
+    const int* row = col + ptr[a];
+    forEachRowEntry(list, a, [&](std::size_t k, int c) { same = same && row[k] == c; });
+  }
+  return same;
+}
+
+std::uint64_t newGraphId() {
+  static std::atomic<std::uint64_t> last{0};
+  return ++last;
+}
+}  // namespace
+
 void buildPressureGraph(const NeighbourList& list, PressureSystem& sys) {
   const std::size_t n = list.rows();
-  PressureSystem::Storage& next = sys.spare;
-  if (!next.unused()) next = PressureSystem::Storage{};  // a matrix still views it: it is the matrix's now
-  OffsetView rowPtr = firstEntries(next.rowPtr, n + 1, "pressure rowPtr");
+  if (sys.rhs.extent(0) != n) sys.rhs = ScalarView("pressure rhs", n);
+  if (graphMatches(list, sys)) return;
+  // A new graph: over the current one if no matrix views it (its own views let go first), else in
+  // the spare, which is made anew if a matrix views that too.
+  sys.rowPtr = OffsetView();
+  sys.cols = IntView();
+  sys.values = ScalarView();
+  if (!sys.current.unused()) {
+    if (!sys.spare.unused()) sys.spare = PressureSystem::Storage{};
+    std::swap(sys.current, sys.spare);
+  }
+  PressureSystem::Storage& s = sys.current;
+  OffsetView rowPtr = firstEntries(s.rowPtr, n + 1, "pressure rowPtr");
   rowPtr(0) = 0;
   for (std::size_t a = 0; a < n; ++a) rowPtr(a + 1) = rowPtr(a) + list.count(a) + 1;
-  IntView cols = firstEntries(next.cols, rowPtr(n), "pressure cols");
-  const int* nbr = list.indices.data();
+  IntView cols = firstEntries(s.cols, rowPtr(n), "pressure cols");
   int* col = cols.data();
   const std::size_t* ptr = rowPtr.data();
-  const std::size_t* offsets = list.offsets.data();
 #pragma omp parallel for schedule(static)
-  for (std::size_t a = 0; a < n; ++a) {
-    // Neighbours are sorted: insert a at its place.
-    std::size_t k = ptr[a];
-    bool placed = false;
-    for (std::size_t j = offsets[a]; j < offsets[a + 1]; ++j) {
-      if (!placed && nbr[j] > static_cast<int>(a)) { col[k++] = static_cast<int>(a); placed = true; }
-      col[k++] = nbr[j];
-    }
-    if (!placed) col[k++] = static_cast<int>(a);
-  }
-  if (sys.rhs.extent(0) != n) sys.rhs = ScalarView("pressure rhs", n);
-  const bool unchanged = sys.rowPtr.extent(0) == n + 1 && sys.cols.extent(0) == cols.extent(0) &&
-                         std::memcmp(sys.rowPtr.data(), ptr, (n + 1) * sizeof(std::size_t)) == 0 &&
-                         std::memcmp(sys.cols.data(), col, cols.extent(0) * sizeof(int)) == 0;
-  if (unchanged) return;
+  for (std::size_t a = 0; a < n; ++a) forEachRowEntry(list, a, [&](std::size_t k, int c) { col[ptr[a] + k] = c; });
   sys.rowPtr = rowPtr;
   sys.cols = cols;
-  sys.values = firstEntries(next.values, cols.extent(0), "pressure values");
-  std::swap(sys.current, sys.spare);
+  sys.values = firstEntries(s.values, cols.extent(0), "pressure values");
+  sys.graphId = newGraphId();
 }
 
 template <int Dim>

@@ -11,6 +11,7 @@
 #include "physics/FreeSurface.hpp"
 #include "physics/Neighbourhood.hpp"
 
+#include <cstdint>
 #include <vector>
 
 namespace plunge {
@@ -20,10 +21,14 @@ struct PressureSystem {
   IntView cols;        // sorted per row, the diagonal included
   ScalarView values;
   ScalarView rhs;
+  // Names the graph: a new number (unique in the process) whenever rowPtr/cols change, so that a
+  // solver knows an unchanged graph (and its matrix) although the arrays' memory is reused.
+  std::uint64_t graphId = 0;
 
-  // Where the graph's arrays live (rowPtr, cols and values are their first entries): the current
-  // graph's, and a spare that the next changed graph is built in, so that a step allocates only
-  // when a matrix still views the spare (the preconditioner's, set up two graphs ago).
+  // Where the graph's arrays live (rowPtr, cols and values are their first entries). A changed graph
+  // is written over the current one when no matrix views it any more, else into the spare (a
+  // matrix that views the current storage, e.g. the preconditioner's, keeps it): the PPE is held
+  // at most twice, and a step allocates only when both are viewed.
   struct Storage {
     OffsetView rowPtr;
     IntView cols;
@@ -35,10 +40,9 @@ struct PressureSystem {
   std::size_t rows() const { return rowPtr.extent(0) == 0 ? 0 : rowPtr.extent(0) - 1; }
 };
 
-// Graph: row a holds a and its neighbours, sorted. New views only where the structure changed
-// (in the spare storage; a matrix built on the old views keeps them); an unchanged graph keeps its
-// views, so the solver knows it by their addresses and the values assembled into them are its
-// matrix's values.
+// Graph: row a holds a and its neighbours, sorted. An unchanged graph keeps its views and id, so the
+// values assembled into them are the values of a matrix built on them; a changed one gets a new id
+// and storage that no matrix views (PressureSystem::Storage).
 void buildPressureGraph(const NeighbourList& list, PressureSystem& sys);
 
 // Values of A from the current positions. `surface` comes from FreeSurfaceCondition::classify:

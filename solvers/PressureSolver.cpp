@@ -185,8 +185,11 @@ struct PressureSolver::Impl {
   RCP<const Map> rowMap, colMap;
   RCP<const Import> importer;
   // The matrix views the PressureSystem's arrays (no copy): a new graph is a new matrix on the same
-  // maps, values assembled into an unchanged graph are already the matrix's.
+  // maps, values assembled into an unchanged graph are already the matrix's. Between solves it is
+  // let go where no preconditioner needs it (releaseMatrix), so that the next changed graph can be
+  // written over its arrays.
   RCP<Matrix> A;
+  std::uint64_t graphId = 0;  // the PressureSystem graph of the last solve
   RCP<Ifpack2Prec> ifpack2;
   RCP<MueLuPrec> muelu;  // its hierarchy is set up anew on each new matrix (the parameters read once)
   // Preconditioner Reuse: the last one set up and the matrix it was set up on.
@@ -225,10 +228,12 @@ struct PressureSolver::Impl {
     return true;
   }
 
-  bool sameGraph(const PressureSystem& sys) const {
-    if (A.is_null()) return false;  // the matrix keeps its views alive: equal addresses, same graph
-    const auto graph = A->getLocalMatrixHost().graph;
-    return graph.row_map.data() == sys.rowPtr.data() && graph.entries.data() == sys.cols.data();
+  // After a solve: keep the matrix only where a preconditioner holds it anyway (it was set up on it,
+  // or Ifpack2's symbolic set-up is kept for the graph); MueLu between set-ups needs only its own.
+  void releaseMatrix(Belos::LinearProblem<SC, MV, OP>& problem) {
+    if (precMatrix.get() == A.get() || !ifpack2.is_null()) return;
+    problem.setOperator(Teuchos::null);  // the Belos solver keeps the problem
+    A = Teuchos::null;
   }
 
   void buildMatrix(const PressureSystem& sys) {
@@ -280,11 +285,12 @@ struct PressureSolver::Impl {
     const std::size_t n = sys.rows();
     auto t0 = std::chrono::steady_clock::now();
     const bool newMaps = updateMaps(gid, n, gid.extent(0));
-    report.graphReused = sameGraph(sys);
-    if (report.graphReused)
+    report.graphReused = !newMaps && graphId == sys.graphId;
+    if (report.graphReused && !A.is_null())
       refillValues(sys);
     else
       buildMatrix(sys);
+    graphId = sys.graphId;
     report.tMatrix = seconds(t0);
     t0 = std::chrono::steady_clock::now();
     // Between set-ups (Preconditioner Reuse) the last one is applied as it is, also to a matrix
@@ -336,6 +342,7 @@ struct PressureSolver::Impl {
     report.tSolve = seconds(t0);
     auto x = X->getData(0);
     for (std::size_t i = 0; i < n; ++i) p(i) = x[i];
+    releaseMatrix(*problem);
     return report;
   }
 };

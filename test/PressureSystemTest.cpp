@@ -129,3 +129,54 @@ TEST(PressureSystem, NairTomarTransitionWidthMakesTheDiagonalContinuous) {
   EXPECT_GT(sharpStep, 0.1);
   EXPECT_LT(smoothStep, 0.2 * sharpStep);
 }
+
+// The graph's storage: an unchanged graph keeps its arrays and id; a changed one gets a new id and
+// goes where no matrix views the arrays: into the spare while a view (a matrix, e.g. the
+// preconditioner's) holds the current arrays, which keep the old graph, and over the current
+// arrays once nothing views them. So the PPE is held at most twice, whatever the step count.
+TEST(PressureSystem, AChangedGraphIsWrittenWhereNoMatrixViewsIt) {
+  const double dx = 0.1;
+  ParticleBuilder<2> b;
+  b.add(fillEllipsoid<2>({0.0, 0.0}, {1.0, 1.0}, dx), ParticleKind::Fluid, 1000.0, dx);
+  auto ps = b.build();
+  Domain<2> dom;
+  dom.lo = {-1.5, -1.5};
+  dom.hi = {1.5, 1.5};
+  NeighbourSearch<2> search(dom, 3.0 * dx);
+  NeighbourList list;
+  search.build(ps, list);
+  PressureSystem sys;
+  buildPressureGraph(list, sys);
+  const auto firstId = sys.graphId;
+  const int* firstCols = sys.cols.data();
+  buildPressureGraph(list, sys);  // unchanged
+  EXPECT_EQ(sys.graphId, firstId);
+  EXPECT_EQ(sys.cols.data(), firstCols);
+
+  auto moveAndRebuild = [&](double shift) {
+    for (std::size_t a = 0; a < ps.size(); ++a) ps.x(a, 0) += shift * std::sin(37.0 * a);
+    search.build(ps, list);
+    buildPressureGraph(list, sys);
+  };
+  IntView held = sys.cols;  // a matrix on the first graph
+  const std::vector<int> heldCopy(held.data(), held.data() + held.extent(0));
+  moveAndRebuild(0.03 * dx);
+  EXPECT_NE(sys.graphId, firstId);
+  EXPECT_NE(sys.cols.data(), firstCols);  // the spare
+  EXPECT_TRUE(std::equal(heldCopy.begin(), heldCopy.end(), held.data()));  // the old graph is intact
+  const int* secondCols = sys.cols.data();
+  held = IntView();  // the matrix let go
+  const auto secondId = sys.graphId;
+  moveAndRebuild(-0.03 * dx);
+  EXPECT_NE(sys.graphId, secondId);
+  EXPECT_EQ(sys.cols.data(), secondCols);  // over the current arrays
+  // Whatever storage it lands in, the graph is the list with the diagonal.
+  for (std::size_t a = 0; a < sys.rows(); ++a) {
+    ASSERT_EQ(sys.rowPtr(a + 1) - sys.rowPtr(a), static_cast<std::size_t>(list.count(a)) + 1);
+    std::vector<int> row(sys.cols.data() + sys.rowPtr(a), sys.cols.data() + sys.rowPtr(a + 1));
+    std::vector<int> expected(list.indices.data() + list.offsets(a), list.indices.data() + list.offsets(a + 1));
+    expected.push_back(static_cast<int>(a));
+    std::sort(expected.begin(), expected.end());
+    EXPECT_EQ(row, expected) << "row " << a;
+  }
+}
