@@ -49,6 +49,8 @@ Kernel<Dim>::Kernel(KernelType type, double h) : type_(type), h_(h) {
   const KernelInfo& k = info(type);
   qMax_ = k.qMax;
   sigma_ = (Dim == 2 ? k.sigma2 / (M_PI * h * h) : k.sigma3 / (M_PI * h * h * h));
+  invH_ = 1.0 / h;
+  sigmaOverH_ = sigma_ / h;
 }
 
 template class Kernel<2>;

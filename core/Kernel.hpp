@@ -26,14 +26,8 @@ class Kernel {
   double h() const { return h_; }
   double supportRadius() const { return qMax_ * h_; }
 
-  double W(double r) const {
-    const double q = r / h_;
-    return sigma_ * shape(q);
-  }
-  double dWdr(double r) const {
-    const double q = r / h_;
-    return sigma_ / h_ * shapeDerivative(q);
-  }
+  double W(double r) const { return sigma_ * shape(r * invH_); }
+  double dWdr(double r) const { return sigmaOverH_ * shapeDerivative(r * invH_); }
   // grad_a W(r_a - r_b) for rab = r_a - r_b, r = |rab| > 0.
   Vec<Dim> gradW(const Vec<Dim>& rab, double r) const {
     Vec<Dim> g;
@@ -50,6 +44,7 @@ class Kernel {
   double h_;
   double qMax_;
   double sigma_;  // normalisation including 1/h^Dim
+  double invH_, sigmaOverH_;  // 1/h and sigma/h: the loops over pairs multiply instead of dividing
 };
 
 template <int Dim>

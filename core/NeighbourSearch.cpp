@@ -23,11 +23,12 @@ NeighbourSearch<Dim>::NeighbourSearch(const Domain<Dim>& domain, double radius)
   for (int d = 0; d < Dim; ++d) {
     const double L = domain.length(d);
     if (!(L > 0.0)) throw std::invalid_argument("domain has zero or negative extent");
-    nCells_[d] = std::max(1, static_cast<int>(L / radius));
-    if (domain.periodic[d] && nCells_[d] < 3) {
+    nCells_[d] = std::max(1, static_cast<int>(L / (radius / kReach)));
+    if (domain.periodic[d] && nCells_[d] < 2 * kReach + 1) {
       std::ostringstream msg;
-      msg << "periodic axis " << d << " is " << L << " long, shorter than 3 kernel supports ("
-          << 3 * radius << "): the nearest-image neighbour search needs at least 3 cells";
+      msg << "periodic axis " << d << " is " << L << " long, shorter than " << 0.5 * (2 * kReach + 1)
+          << " kernel supports (" << (2 * kReach + 1) * radius / kReach
+          << "): the nearest-image neighbour search needs at least " << 2 * kReach + 1 << " cells";
       throw std::invalid_argument(msg.str());
     }
     cellSize_[d] = L / nCells_[d];
@@ -78,35 +79,69 @@ void NeighbourSearch<Dim>::build(const ParticleSet<Dim>& ps, NeighbourList& list
     for (std::size_t i = 0; i < n; ++i) cellParticles_[fill[particleCell_[i]]++] = static_cast<int>(i);
   }
 
-  // 2. For each owned particle, visit the 3^Dim surrounding cells (each once, periodic wrap).
+  // Positions in cell order: the candidates in a row of cells along x are one contiguous range.
+  cellX_.resize(Dim * n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k)
+    for (int d = 0; d < Dim; ++d) cellX_[Dim * k + d] = x[Dim * cellParticles_[k] + d];
+
+  // 2. For each owned particle, visit the (2 kReach + 1)^Dim surrounding cells (each once, periodic
+  // wrap) as (2 kReach + 1)^(Dim - 1) ranges of cells along x.
   const double r2max = radius_ * radius_;
+  const double* cx = cellX_.data();
+  const bool periodic = std::find(domain_.periodic.begin(), domain_.periodic.end(), true) != domain_.periodic.end();
+  const int* cellStart = cellStart_.data();
+  const int* cellParticles = cellParticles_.data();
   auto forEachNeighbour = [&](std::size_t a, auto&& visit) {
+    const double* xa = x + Dim * a;
+    auto scan = [&](int firstCell, int lastCell) {  // cells firstCell..lastCell, consecutive in x
+      const int end = cellStart[lastCell + 1];
+      for (int k = cellStart[firstCell]; k < end; ++k) {
+        double r2 = 0.0;
+        if (periodic) {
+          const Vec<Dim> r = domain_.separation(xa, cx + Dim * k);
+          r2 = dot<Dim>(r, r);
+        } else {
+          for (int d = 0; d < Dim; ++d) r2 += (xa[d] - cx[Dim * k + d]) * (xa[d] - cx[Dim * k + d]);
+        }
+        const int b = cellParticles[k];
+        if (r2 < r2max && static_cast<std::size_t>(b) != a) visit(b);
+      }
+    };
     std::array<int, Dim> ca;
     int rem = particleCell_[a];
     for (int d = 0; d < Dim; ++d) { ca[d] = rem % nCells_[d]; rem /= nCells_[d]; }
-    std::array<int, Dim> off;
-    off.fill(-1);
+    const int nx = nCells_[0];
+    std::array<int, Dim> off;  // off[0] unused: x is the range
+    off.fill(-kReach);
     while (true) {
-      int cell = 0;
+      int row = 0;  // the cell index of x = 0 in this row of cells
       bool valid = true;
-      for (int d = Dim - 1; d >= 0; --d) {
+      for (int d = Dim - 1; d >= 1; --d) {
         int c = ca[d] + off[d];
         if (c < 0 || c >= nCells_[d]) {
           if (!domain_.periodic[d]) { valid = false; break; }
           c = (c + nCells_[d]) % nCells_[d];
         }
-        cell = cell * nCells_[d] + c;
+        row = row * nCells_[d] + c;
       }
+      row *= nx;
       if (valid) {
-        for (int k = cellStart_[cell]; k < cellStart_[cell + 1]; ++k) {
-          const int b = cellParticles_[k];
-          if (static_cast<std::size_t>(b) == a) continue;
-          const Vec<Dim> r = domain_.separation(x + Dim * a, x + Dim * b);
-          if (dot<Dim>(r, r) < r2max) visit(b);
+        const int lo = ca[0] - kReach, hi = ca[0] + kReach;
+        if (!domain_.periodic[0]) {
+          scan(row + std::max(lo, 0), row + std::min(hi, nx - 1));
+        } else if (lo < 0) {  // wraps: nx >= 2 kReach + 1, so the two ranges do not overlap
+          scan(row, row + hi);
+          scan(row + lo + nx, row + nx - 1);
+        } else if (hi >= nx) {
+          scan(row + lo, row + nx - 1);
+          scan(row, row + hi - nx);
+        } else {
+          scan(row + lo, row + hi);
         }
       }
-      int d = 0;
-      while (d < Dim && off[d] == 1) off[d++] = -1;
+      int d = 1;
+      while (d < Dim && off[d] == kReach) off[d++] = -kReach;
       if (d == Dim) break;
       ++off[d];
     }

@@ -29,14 +29,14 @@ using TensorView = HostView<double* [Dim][Dim]>;
 template <int Dim>
 using Vec = std::array<double, Dim>;
 
-// The first n entries of `storage`, which is kept from step to step and grows (by 10 %) only when
-// n outgrows it: arrays rebuilt every step (neighbour lists, the PPE graph) then reuse memory that
-// is already paged in instead of faulting in fresh pages (glibc maps allocations above 32 MB anew
-// each time). Entries are not initialised.
+// The first n entries of `storage`, which is kept from step to step and grows (by 2 %: a step
+// changes the pair count by less) only when n outgrows it: arrays rebuilt every step (neighbour
+// lists, the PPE graph) then reuse memory that is already paged in instead of faulting in fresh
+// pages (glibc maps allocations above 32 MB anew each time). Entries are not initialised.
 template <class T>
 HostView<T*> firstEntries(HostView<T*>& storage, std::size_t n, const char* label) {
   if (storage.extent(0) < n)
-    storage = HostView<T*>(Kokkos::view_alloc(std::string(label), Kokkos::WithoutInitializing), n + n / 10 + 16);
+    storage = HostView<T*>(Kokkos::view_alloc(std::string(label), Kokkos::WithoutInitializing), n + n / 50 + 16);
   return Kokkos::subview(storage, std::make_pair(std::size_t{0}, n));
 }
 

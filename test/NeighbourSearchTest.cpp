@@ -125,6 +125,8 @@ TEST(NeighbourSearch, ParticlesOnTheDomainBoundaryAreKept) {
 }
 
 TEST(NeighbourSearch, PeriodicDomainTooSmallIsRejected) {
-  EXPECT_THROW(NeighbourSearch<2>(unitDomain<2>(true), 0.4), std::invalid_argument);
+  // A periodic axis needs 5 cells of radius / 2 (2.5 radii): 1 / 0.45 is 2.2.
+  EXPECT_THROW(NeighbourSearch<2>(unitDomain<2>(true), 0.45), std::invalid_argument);
+  expectSameAsBruteForce<2>(randomPoints<2>(200, 5), unitDomain<2>(true), 0.4);  // 5 cells: each once
   EXPECT_THROW(NeighbourSearch<2>(unitDomain<2>(), 0.0), std::invalid_argument);
 }

@@ -167,7 +167,13 @@ TEST(PressureSystem, AChangedGraphIsWrittenWhereNoMatrixViewsIt) {
   const int* secondCols = sys.cols.data();
   held = IntView();  // the matrix let go
   const auto secondId = sys.graphId;
-  moveAndRebuild(-0.03 * dx);
+  // Spread the particles by 2 %: fewer pairs, so the graph fits in the current arrays.
+  for (std::size_t a = 0; a < ps.size(); ++a)
+    for (int d = 0; d < 2; ++d) ps.x(a, d) *= 1.02;
+  const std::size_t secondEntries = sys.cols.extent(0);
+  search.build(ps, list);
+  buildPressureGraph(list, sys);
+  EXPECT_LT(sys.cols.extent(0), secondEntries);
   EXPECT_NE(sys.graphId, secondId);
   EXPECT_EQ(sys.cols.data(), secondCols);  // over the current arrays
   // Whatever storage it lands in, the graph is the list with the diagonal.
