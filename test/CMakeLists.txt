@@ -243,3 +243,13 @@ add_test(NAME verify:cylinder_entry-study
   COMMAND sh -c "rm -rf $0 && /usr/bin/python3 $1/scripts/study.py $1/test/data/entry.study.xml --output $0 --plunge $2 > $0.first.log 2>&1; /usr/bin/python3 $1/scripts/study.py $1/test/data/entry.study.xml --output $0 --plunge $2 > $0.second.log 2>&1; /usr/bin/python3 $1/test/entry_study_check.py $0 $0.second.log"
           ${PLUNGE_ENTRY_STUDY} ${PROJECT_SOURCE_DIR} $<TARGET_FILE:plunge>)
 set_tests_properties(verify:cylinder_entry-study PROPERTIES LABELS verification TIMEOUT 600)
+# The paper's von Karman model of the sphere's entry (scripts/von_karman.py, Eqs. 17-24): closed
+# form against integration, momentum shared with the added mass, the added mass past the equator.
+add_test(NAME model:von_karman COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/von_karman_check.py)
+set_tests_properties(model:von_karman PROPERTIES LABELS unit)
+# The paper's sphere (examples/sphere_entry) at D/dx = 10 through its deceleration peak (3 ms):
+# the entry peak within the issue's 15 % of the von Karman model (scripts/von_karman.py).
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/verify-sphere_entry-coarse)
+add_test(NAME verify:sphere_entry-coarse
+  COMMAND sh -c "$<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/sphere_entry/scene.xml --output ${dir} --set 'Geometry/Particle Spacing=0.00254' --set 'Time Stepping/End Time=0.003' > ${dir}.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/von_karman.py ${dir} --tolerance 0.15 --plot ${dir}.png")
+set_tests_properties(verify:sphere_entry-coarse PROPERTIES LABELS verification TIMEOUT 600)
