@@ -89,7 +89,8 @@ void NeighbourSearch<Dim>::build(const ParticleSet<Dim>& ps, NeighbourList& list
   // wrap) as (2 kReach + 1)^(Dim - 1) ranges of cells along x.
   const double r2max = radius_ * radius_;
   const double* cx = cellX_.data();
-  const bool periodic = std::find(domain_.periodic.begin(), domain_.periodic.end(), true) != domain_.periodic.end();
+  const bool periodic =
+      std::find(domain_.periodic.begin(), domain_.periodic.end(), true) != domain_.periodic.end();
   const int* cellStart = cellStart_.data();
   const int* cellParticles = cellParticles_.data();
   auto forEachNeighbour = [&](std::size_t a, auto&& visit) {

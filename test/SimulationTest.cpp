@@ -292,40 +292,45 @@ TEST(Simulation, ClampFluidSuctionRemovesTension) {
 }
 
 // Every loop is a gather over the owned particles (no atomics, no thread-ordered sums), so 1 and 2
-// OpenMP threads take the same steps: after 20 whole steps of the dam break and of the Greenhow &
-// Lin entry (a body: force and torque summed over its particles) positions, velocities and
-// pressures agree to the solver tolerance (1e-8 relative residual; measured: identical).
-TEST(Simulation, OneAndTwoThreadsGiveTheSameSteps) {
-  const std::vector<std::pair<std::string, std::vector<std::string>>> scenes = {
-      {example("dam_break"), {"Geometry/Particle Spacing=0.0073"}},
-      {example("greenhow_lin"), {"Geometry/Particle Spacing=0.01"}}};
+// OpenMP threads take the same steps: after whole steps of the dam break, of the Greenhow & Lin
+// entry (a body: force and torque summed over its particles) and of a spinning sphere entering a 3D
+// tank, positions, velocities and pressures agree to the solver tolerance (1e-8 relative residual;
+// measured: identical in 2D, 8e-11 in the pressure of the 3D sphere after 10 steps).
+template <int Dim>
+void expectSameStepsOnOneAndTwoThreads(const std::string& path, const std::vector<std::string>& overrides, int steps) {
   const int threads = omp_get_max_threads();
-  for (const auto& [path, overrides] : scenes) {
-    std::vector<ParticleSet<2>> results;
-    for (int t : {1, 2}) {
-      omp_set_num_threads(t);
-      Simulation<2> sim(*loadScene(path, overrides).params);
-      for (int i = 0; i < 20; ++i) sim.step();
-      results.push_back(sim.particles());
-    }
-    omp_set_num_threads(threads);
-    const auto &a = results[0], &b = results[1];
-    ASSERT_EQ(a.size(), b.size());
-    auto worst = [&](auto field, int comps) {
-      double diff = 0.0, scale = 0.0;
-      for (std::size_t i = 0; i < a.size(); ++i)
-        for (int d = 0; d < comps; ++d) {
-          diff = std::max(diff, std::abs(field(a, i, d) - field(b, i, d)));
-          scale = std::max(scale, std::abs(field(a, i, d)));
-        }
-      return scale > 0.0 ? diff / scale : diff;
-    };
-    const double dx = worst([](const ParticleSet<2>& s, std::size_t i, int d) { return s.x(i, d); }, 2);
-    const double dv = worst([](const ParticleSet<2>& s, std::size_t i, int d) { return s.v(i, d); }, 2);
-    const double dp = worst([](const ParticleSet<2>& s, std::size_t i, int) { return s.p(i); }, 1);
-    std::cout << path << ": 1 vs 2 threads after 20 steps: " << dx << " (x), " << dv << " (v), " << dp << " (p)\n";
-    EXPECT_LE(dx, 1e-8) << path;
-    EXPECT_LE(dv, 1e-8) << path;
-    EXPECT_LE(dp, 1e-8) << path;
+  std::vector<ParticleSet<Dim>> results;
+  for (int t : {1, 2}) {
+    omp_set_num_threads(t);
+    Simulation<Dim> sim(*loadScene(path, overrides).params);
+    for (int i = 0; i < steps; ++i) sim.step();
+    results.push_back(sim.particles());
   }
+  omp_set_num_threads(threads);
+  const auto &a = results[0], &b = results[1];
+  ASSERT_EQ(a.size(), b.size());
+  auto worst = [&](auto field, int comps) {
+    double diff = 0.0, scale = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      for (int d = 0; d < comps; ++d) {
+        diff = std::max(diff, std::abs(field(a, i, d) - field(b, i, d)));
+        scale = std::max(scale, std::abs(field(a, i, d)));
+      }
+    return scale > 0.0 ? diff / scale : diff;
+  };
+  const double dx = worst([](const ParticleSet<Dim>& s, std::size_t i, int d) { return s.x(i, d); }, Dim);
+  const double dv = worst([](const ParticleSet<Dim>& s, std::size_t i, int d) { return s.v(i, d); }, Dim);
+  const double dp = worst([](const ParticleSet<Dim>& s, std::size_t i, int) { return s.p(i); }, 1);
+  std::cout << path << ": 1 vs 2 threads after " << steps << " steps: " << dx << " (x), " << dv << " (v), " << dp
+            << " (p)\n";
+  EXPECT_LE(dx, 1e-8) << path;
+  EXPECT_LE(dv, 1e-8) << path;
+  EXPECT_LE(dp, 1e-8) << path;
+}
+
+TEST(Simulation, OneAndTwoThreadsGiveTheSameSteps) {
+  expectSameStepsOnOneAndTwoThreads<2>(example("dam_break"), {"Geometry/Particle Spacing=0.0073"}, 20);
+  expectSameStepsOnOneAndTwoThreads<2>(example("greenhow_lin"), {"Geometry/Particle Spacing=0.01"}, 20);
+  expectSameStepsOnOneAndTwoThreads<3>(std::string(PLUNGE_SOURCE_DIR) + "/test/data/sphere_drop3d.xml",
+                                       {}, 10);
 }
