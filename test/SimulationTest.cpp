@@ -295,7 +295,9 @@ TEST(Simulation, ClampFluidSuctionRemovesTension) {
 // OpenMP threads take the same steps: after whole steps of the dam break, of the Greenhow & Lin
 // entry (a body: force and torque summed over its particles) and of a spinning sphere entering a 3D
 // tank, positions, velocities and pressures agree to the solver tolerance (1e-8 relative residual;
-// measured: identical in 2D, 8e-11 in the pressure of the 3D sphere after 10 steps).
+// measured: identical in 2D; 8e-11 in the pressure of the 3D sphere after 10 steps, which two
+// 1-thread runs in one process differ by too: its Ifpack2 Chebyshev starts its power iteration from
+// a random vector).
 template <int Dim>
 void expectSameStepsOnOneAndTwoThreads(const std::string& path, const std::vector<std::string>& overrides, int steps) {
   const int threads = omp_get_max_threads();
