@@ -45,6 +45,7 @@ class Checkpoint : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   // 40 steps in one go against 20, a checkpoint, a restart and 20 more: identical states.
+  template <int Dim = 2>
   void checkRestartMatches(const SceneInput& scene, double tolerance = 1e-12);
 
   fs::path dir_;
@@ -141,6 +142,19 @@ TEST_F(Checkpoint, RestartedRunWithABodyMatchesTheUninterruptedRun) {
                                 {"Geometry/Particle Spacing=0.01", "Time Stepping/Maximum Steps=40"}));
 }
 
+// 3D: a sphere entering a tank and spinning about a tilted axis (its quaternion and 3-vector spin
+// come back from /bodies). Its Ifpack2 Chebyshev preconditioner starts its power iteration from a
+// random vector, so two runs of this scene differ by less than the solver tolerance (8e-11 after
+// 10 steps, Simulation.OneAndTwoThreadsGiveTheSameSteps) even without a restart: the bound is 20
+// tolerances, as for a restart between preconditioner set-ups.
+TEST_F(Checkpoint, RestartedRunInThreeDimensionsMatchesTheUninterruptedRun) {
+  const auto scene = loadScene(std::string(PLUNGE_SOURCE_DIR) + "/test/data/sphere_drop3d.xml",
+                               {"Time Stepping/Maximum Steps=40"});
+  const double tolerance =
+      scene.params->sublist("Linear Solver").sublist("Solver Parameters").get<double>("Convergence Tolerance");
+  checkRestartMatches<3>(scene, 20 * tolerance);
+}
+
 TEST_F(Checkpoint, RefusesACheckpointWithoutTheScenesBodies) {
   const auto scene = loadScene(example("greenhow_lin"), {"Geometry/Particle Spacing=0.01"});
   Simulation<2> sim(*scene.params);
@@ -161,18 +175,19 @@ TEST_F(Checkpoint, RefusesACheckpointWithoutTheScenesBodies) {
   }
 }
 
+template <int Dim>
 void Checkpoint::checkRestartMatches(const SceneInput& scene, double tolerance) {
-  Simulation<2> whole(*scene.params);
+  Simulation<Dim> whole(*scene.params);
   while (!whole.finished()) whole.step();
   ASSERT_EQ(whole.stepCount(), 40);
 
   const std::string file = path("checkpoint.h5");
   {
-    Simulation<2> first(*scene.params);
+    Simulation<Dim> first(*scene.params);
     for (int i = 0; i < 20; ++i) first.step();
     writeCheckpoint(file, first, *scene.params);
   }
-  Simulation<2> resumed(*scene.params);
+  Simulation<Dim> resumed(*scene.params);
   readCheckpoint(file, resumed);
   ASSERT_EQ(resumed.stepCount(), 20);
   const double settling = scene.params->sublist("Time Stepping").get<double>("Settling Time");
@@ -194,13 +209,19 @@ void Checkpoint::checkRestartMatches(const SceneInput& scene, double tolerance) 
   ASSERT_EQ(whole.bodies().size(), resumed.bodies().size());
   for (std::size_t i = 0; i < whole.bodies().size(); ++i) {
     const auto &p = whole.bodies()[i], &q = resumed.bodies()[i];
+    const double bodyTolerance = std::max(tolerance, 1e-12);
+    double travelled = 0.0;
     for (int d = 0; d < 3; ++d) {
-      EXPECT_NEAR(p.X[d], q.X[d], 1e-12 * (1.0 + std::abs(p.X[d])));
-      EXPECT_NEAR(p.V[d], q.V[d], 1e-12 * (1.0 + std::abs(p.V[d])));
-      EXPECT_NEAR(p.Omega[d], q.Omega[d], 1e-12 * (1.0 + std::abs(p.Omega[d])));
+      EXPECT_NEAR(p.X[d], q.X[d], bodyTolerance * (1.0 + std::abs(p.X[d])));
+      EXPECT_NEAR(p.V[d], q.V[d], bodyTolerance * (1.0 + std::abs(p.V[d])));
+      EXPECT_NEAR(p.Omega[d], q.Omega[d], bodyTolerance * (1.0 + std::abs(p.Omega[d])));
+      if (d < Dim) travelled += std::pow(p.X[d] - p.spec.centre[d], 2);
     }
-    EXPECT_NEAR(p.q.angleZ(), q.q.angleZ(), 1e-12);
-    EXPECT_GT(std::abs(p.X[1] - p.spec.centre[1]), 0.01);  // it did move
+    EXPECT_NEAR(p.q.w, q.q.w, bodyTolerance);
+    EXPECT_NEAR(p.q.x, q.q.x, bodyTolerance);
+    EXPECT_NEAR(p.q.y, q.q.y, bodyTolerance);
+    EXPECT_NEAR(p.q.z, q.q.z, bodyTolerance);
+    EXPECT_GT(std::sqrt(travelled), 0.01);  // it did move
   }
 }
 
