@@ -253,3 +253,9 @@ set(dir ${CMAKE_CURRENT_BINARY_DIR}/verify-sphere_entry-coarse)
 add_test(NAME verify:sphere_entry-coarse
   COMMAND sh -c "$<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/sphere_entry/scene.xml --output ${dir} --set 'Geometry/Particle Spacing=0.00254' --set 'Time Stepping/End Time=0.003' > ${dir}.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/von_karman.py ${dir} --tolerance 0.15 --plot ${dir}.png")
 set_tests_properties(verify:sphere_entry-coarse PROPERTIES LABELS verification TIMEOUT 600)
+# The dam break computed by the 3D code (examples/dam_break/slab3d.xml, a periodic slab at L/20):
+# its front within the 2D front's own change from L/20 to L/40 of the 2D code's at L/20.
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/verify-dam_break-slab3d)
+add_test(NAME verify:dam_break-slab3d
+  COMMAND sh -c "$<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/dam_break/slab3d.xml --output ${dir}/3d > ${dir}-3d.log && $<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/dam_break/scene.xml --output ${dir}/2d --set 'Geometry/Particle Spacing=0.0073' > ${dir}-2d.log && $<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/dam_break/scene.xml --output ${dir}/2d-half --set 'Geometry/Particle Spacing=0.00365' > ${dir}-2d-half.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/dam_break/compare_slab3d.py ${dir}/3d ${dir}/2d ${dir}/2d-half --plot ${dir}.png")
+set_tests_properties(verify:dam_break-slab3d PROPERTIES LABELS verification TIMEOUT 900)
