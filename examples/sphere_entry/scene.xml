@@ -4,7 +4,7 @@
      the sphere starts touching it. Tank 4 D x 4 D x 3 D deep: the impact (the deceleration peak
      comes at 0.2 r of immersion, under 2 ms) does not feel its walls. scripts/von_karman.py
      compares the deceleration with the paper's von Karman model (Eq. 24).
-     D / dx = 20 (dx = 1.27 mm): about 440 000 particles; a set of Geometry/Particle Spacing gives
+     D / dx = 20 (dx = 1.27 mm): 510 012 particles; a set of Geometry/Particle Spacing gives
      the convergence series (README). -->
 <ParameterList name="Scene">
   <Parameter name="Name" type="string" value="sphere_entry"/>
