@@ -121,6 +121,7 @@ def run_case(name, plunge, label, extra_sets, out_root, solver=None, memory=Fals
         row["status"] = err[-1] if err else f"exit status {proc.returncode}"
         return row
     row["status"] = "ok"
+    row["fallback_steps"] = info["fallback_steps"]
     steps, wall = info["steps"], info["wall_s"]
     row["steps"], row["wall_s"] = steps, f"{wall:.2f}"
     row["particle_steps_per_s_per_core"] = f"{row['particles'] * steps / wall / row['threads']:.3g}"
@@ -131,8 +132,6 @@ def run_case(name, plunge, label, extra_sets, out_root, solver=None, memory=Fals
     mi = re.search(r"PPE iterations: mean ([0-9.]+), max (\d+)", text)
     if mi:
         row["iterations_mean"], row["iterations_max"] = mi.group(1), mi.group(2)
-        mfb = re.search(r"(\d+) steps solved by the fallback solver", text)
-        row["fallback_steps"] = mfb.group(1) if mfb else "0"
     if case["front"]:
         c = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "examples/dam_break/compare.py"), out],
                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)

@@ -30,7 +30,6 @@ import argparse
 import csv
 import json
 import os
-import re
 import shutil
 import signal
 import subprocess
@@ -189,8 +188,7 @@ class Case:
         self.wall_s = time.time() - self.t0
         ok = rc == 0 and any("run finished" in l for l in self.tail)
         self.status = "ok" if ok else "failed"
-        counted = [re.search(r"(\d+) steps solved by the fallback solver", l) for l in self.tail]
-        self.fallback_steps = next((int(m.group(1)) for m in counted if m), 0)
+        self.fallback_steps = vc.parse_run_log("\n".join(self.tail))["fallback_steps"]
         if not ok:
             # "plunge: run failed at step N (t = ...): <where>" and the exception's last line (before
             # "last good state written ..."), or plunge's one-line error.

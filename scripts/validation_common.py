@@ -116,15 +116,17 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), 
 _FIRST = re.compile(r"^plunge: .*?(\d+) particles:.*?;\s*(\d+) threads?")
 _FINISHED = re.compile(r"run finished: (\d+) steps to t = (\S+) s in (\S+) s wall")
 _FAILED = re.compile(r"run failed at step (\d+) \(t = ([^\s)]+) s")
+_FALLBACK = re.compile(r"(\d+) steps solved by the fallback solver")
 
 
 def parse_run_log(out, err=""):
     """Numbers of a plunge run's printed output (OUT: stdout, ERR: stderr): particles and threads
     (first line), steps, t_end and wall_s (final 'run finished' line; None when absent) and the
     first error line of ERR (one mentioning fail/error/unknown/terminate/abort), if any; a
-    'run failed at step N (t = T s)' line gives steps and t_end."""
+    'run failed at step N (t = T s)' line gives steps and t_end; fallback_steps: the steps whose
+    PPE the Linear Solver's Fallback solved (the summary's count, 0 without one)."""
     info = {"particles": None, "threads": None, "steps": None, "t_end": None, "wall_s": None,
-            "error": None}
+            "error": None, "fallback_steps": 0}
     for line in (out + "\n" + err).splitlines():
         m = _FIRST.search(line)
         if m and info["particles"] is None:
@@ -132,6 +134,9 @@ def parse_run_log(out, err=""):
         m = _FINISHED.search(line)
         if m:
             info["steps"], info["t_end"], info["wall_s"] = int(m.group(1)), float(m.group(2)), float(m.group(3))
+        m = _FALLBACK.search(line)
+        if m:
+            info["fallback_steps"] = int(m.group(1))
     lines = err.splitlines()
     for i, line in enumerate(lines):
         if re.search(r"fail|error|unknown|terminate|abort", line, re.I):

@@ -33,19 +33,25 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 
-def added_mass(y, r, rho):
-    """f(a) of Eq. 20 at immersion y (a = r beyond the equator)."""
+def disc_radius(y, r):
+    """a of Eq. 23, a^2 = 2 r y - y^2, at immersion y (a = r beyond the equator)."""
     yc = np.minimum(y, r)
-    a = np.sqrt(np.maximum(2.0 * r * yc - yc * yc, 0.0))
-    return 0.32 * rho * 4.0 / 3.0 * math.pi * a**3
+    return np.sqrt(np.maximum(2.0 * r * yc - yc * yc, 0.0))
+
+
+def added_mass(y, r, rho):
+    """f(a) of Eq. 20 at immersion y."""
+    return 0.32 * rho * 4.0 / 3.0 * math.pi * disc_radius(y, r) ** 3
+
+
+def added_mass_slope(y, r, rho):
+    """df/dy = 1.28 rho pi a (r - y) (a da/dy = r - y), 0 beyond the equator."""
+    return np.where(y < r, 1.28 * rho * math.pi * disc_radius(y, r) * (r - np.minimum(y, r)), 0.0)
 
 
 def deceleration(y, r, V0, m, rho):
     """decel(y) = V0^2 (df/dy) / m / (1 + f/m)^3 (> 0 while the sphere slows), from Eq. 24."""
-    yc = np.minimum(y, r)
-    a = np.sqrt(np.maximum(2.0 * r * yc - yc * yc, 0.0))
-    dfdy = np.where(y < r, 1.28 * rho * math.pi * a * (r - yc), 0.0)
-    return V0**2 * dfdy / m / (1.0 + added_mass(y, r, rho) / m) ** 3
+    return V0**2 * added_mass_slope(y, r, rho) / m / (1.0 + added_mass(y, r, rho) / m) ** 3
 
 
 def peak_deceleration(r, V0, m, rho, samples=200001):
@@ -58,13 +64,9 @@ def peak_deceleration(r, V0, m, rho, samples=200001):
 
 def integrate(r, V0, m, rho, t_end, dt):
     """Eq. 24 by Heun's method from y = 0, dy/dt = V0: arrays t, y, V (= dy/dt), deceleration."""
-    def rhs(y, v):
-        yc = min(y, r)
-        a = math.sqrt(max(2.0 * r * yc - yc * yc, 0.0))
-        if y >= r:
-            return v, 0.0
-        f = 1.28 * math.pi * rho * a**3 / (3.0 * m)
-        return v, -(V0 / m) * 1.28 * rho * math.pi * a * (r - y) * v / (1.0 + f) ** 2
+    def rhs(y, v):  # Eq. 24: d2y/dt2 = -(V0 / m) (df/dy) dy/dt / (1 + f/m)^2
+        f_over_m = float(added_mass(y, r, rho)) / m
+        return v, -(V0 / m) * float(added_mass_slope(y, r, rho)) * v / (1.0 + f_over_m) ** 2
 
     n = int(round(t_end / dt))
     t = np.arange(n + 1) * dt
@@ -97,9 +99,7 @@ def entry_peak(decel):
     first_max = k
     while k + 1 < len(smooth) and smooth[k + 1] <= smooth[k]:
         k += 1
-    end = k if k + 1 < len(smooth) else 0
-    if end == 0 or first_max > len(smooth) // 2:
-        end = 0
+    end = k if k + 1 < len(smooth) and first_max <= len(smooth) // 2 else 0
     return end + int(np.argmax(decel[end:])), end
 
 

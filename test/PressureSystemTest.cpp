@@ -12,14 +12,27 @@
 
 using namespace plunge;
 
-TEST(PressureSystem, SymmetricWithEveryFreeSurfaceVariantAndConsistentRows) {
-  const double dx = 0.05;
+namespace {
+// Water filling the unit disc on the square lattice of spacing dx.
+ParticleSet<2> unitDisc(double dx) {
   ParticleBuilder<2> b;
   b.add(fillEllipsoid<2>({0.0, 0.0}, {1.0, 1.0}, dx), ParticleKind::Fluid, 1000.0, dx);
-  auto ps = b.build();
+  return b.build();
+}
+
+// The square [-half, half]^2, not periodic.
+Domain<2> centredSquare(double half) {
   Domain<2> dom;
-  dom.lo = {-1.2, -1.2};
-  dom.hi = {1.2, 1.2};
+  dom.lo = {-half, -half};
+  dom.hi = {half, half};
+  return dom;
+}
+}  // namespace
+
+TEST(PressureSystem, SymmetricWithEveryFreeSurfaceVariantAndConsistentRows) {
+  const double dx = 0.05;
+  auto ps = unitDisc(dx);
+  const Domain<2> dom = centredSquare(1.2);
   Kernel<2> k(KernelType::WendlandC2, 1.5 * dx);
   NeighbourList list;
   NeighbourSearch<2>(dom, k.supportRadius()).build(ps, list);
@@ -136,13 +149,8 @@ TEST(PressureSystem, NairTomarTransitionWidthMakesTheDiagonalContinuous) {
 // arrays once nothing views them. So the PPE is held at most twice, whatever the step count.
 TEST(PressureSystem, AChangedGraphIsWrittenWhereNoMatrixViewsIt) {
   const double dx = 0.1;
-  ParticleBuilder<2> b;
-  b.add(fillEllipsoid<2>({0.0, 0.0}, {1.0, 1.0}, dx), ParticleKind::Fluid, 1000.0, dx);
-  auto ps = b.build();
-  Domain<2> dom;
-  dom.lo = {-1.5, -1.5};
-  dom.hi = {1.5, 1.5};
-  NeighbourSearch<2> search(dom, 3.0 * dx);
+  auto ps = unitDisc(dx);
+  NeighbourSearch<2> search(centredSquare(1.5), 3.0 * dx);
   NeighbourList list;
   search.build(ps, list);
   PressureSystem sys;

@@ -34,6 +34,17 @@ def front(snap, dx):
     return (x[gaps[0]] if gaps.size else x[-1]) + dx / 2
 
 
+def front_curve(run_dir):
+    """T = t sqrt(2g/L) and Z = x_front / L at each snapshot of a run, and its spacing dx."""
+    dx = vc.read_param(run_dir, "Particle Spacing")
+    T, Z = [], []
+    for path in vc.snapshot_paths(run_dir):
+        snap = vc.load_snapshot(path)
+        T.append(snap["time"] * np.sqrt(2 * G / L))
+        Z.append(front(snap, dx) / L)
+    return np.array(T), np.array(Z), dx
+
+
 def compare(name, ref, T, Z):
     """Print deviations at the reference points with T <= 3 inside the simulated range;
     return the mean |relative deviation| and the number of points T <= 3 the run did not reach
@@ -60,13 +71,7 @@ def main():
     args = vc.compare_arguments(__doc__, "dam_break", target=0.05,
                                  target_help="max mean relative deviation from Koshizuka & Oka")
 
-    dx = vc.read_param(args.dir, "Particle Spacing")
-    T, Z = [], []
-    for path in vc.snapshot_paths(args.dir):
-        snap = vc.load_snapshot(path)
-        T.append(snap["time"] * np.sqrt(2 * G / L))
-        Z.append(front(snap, dx) / L)
-    T, Z = np.array(T), np.array(Z)
+    T, Z, dx = front_curve(args.dir)
     print(f"dx = {dx:g} m, {T.size} snapshots, T in [{T.min():.3f}, {T.max():.3f}]")
     print("simulated Z(T): " + ", ".join(f"{t:.2f}:{z:.3f}" for t, z in zip(T, Z)))
 

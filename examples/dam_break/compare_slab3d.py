@@ -4,7 +4,7 @@ against the 2D scene: is the 3D code's front as close to the 2D code's as the 2D
 at half the spacing?
 
 Usage: compare_slab3d.py SLAB3D_DIR DIR_2D DIR_2D_HALF_DX [--plot out.png]
-The fronts Z = x_front / L come from compare.py's front() on each run's snapshots, at the 3D run's
+The fronts Z = x_front / L come from compare.py's front_curve() on each run's snapshots, at the 3D run's
 snapshot times T = t sqrt(2g/L) <= 3 (the 2D runs interpolated there). Passes (exit 0) when the mean
 |Z_3D - Z_2D| / Z_2D is at most the mean |Z_2D - Z_2D(dx/2)| / Z_2D(dx/2): the two codes then agree
 within the discretisation error of the spacing they share.
@@ -17,19 +17,7 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
-import compare as dam  # noqa: E402
-import validation_common as vc  # noqa: E402
-
-
-def front_curve(run_dir):
-    dx = vc.read_param(run_dir, "Particle Spacing")
-    T, Z = [], []
-    for path in vc.snapshot_paths(run_dir):
-        snap = vc.load_snapshot(path)
-        T.append(snap["time"] * np.sqrt(2 * dam.G / dam.L))
-        Z.append(dam.front(snap, dx) / dam.L)
-    return np.array(T), np.array(Z), dx
+import compare as dam  # noqa: E402  (its front_curve; it puts scripts/ on the path)
 
 
 def main():
@@ -39,9 +27,9 @@ def main():
     ap.add_argument("run2d_fine")
     ap.add_argument("--plot")
     args = ap.parse_args()
-    T3, Z3, dx3 = front_curve(args.slab3d)
-    T2, Z2, dx2 = front_curve(args.run2d)
-    Tf, Zf, dxf = front_curve(args.run2d_fine)
+    T3, Z3, dx3 = dam.front_curve(args.slab3d)
+    T2, Z2, dx2 = dam.front_curve(args.run2d)
+    Tf, Zf, dxf = dam.front_curve(args.run2d_fine)
     if abs(dx3 - dx2) > 1e-12 or abs(dxf - dx2 / 2) > 1e-12:
         sys.exit(f"compare_slab3d.py: spacings {dx3}, {dx2}, {dxf}: need the 3D and 2D runs at one dx and the third at dx/2")
     keep = (T3 > 0) & (T3 <= dam.T_MAX) & (T3 <= T2.max()) & (T3 <= Tf.max())
