@@ -1,12 +1,18 @@
 // The lattice the scene's particles start on (Geometry/Lattice); each particle carries the volume
 // of one lattice cell.
-//   Square:     points origin + (i + 1/2) dx on every axis; cell volume dx^Dim.
-//   Hexagonal:  2D only; rows origin_y + (j + 1/2) c, columns origin_x + (i + 1/4 + (j odd)/2) a:
-//               the equilateral triangle lattice a = dx (4/3)^(1/4), c = dx (3/4)^(1/4) (a c = dx^2),
-//               stretched by under 1 % so that a box holds a whole number of rows and, on average,
-//               of columns; cell volume a c. Each particle sits in the hollow between two of the row
-//               below, which makes the rows stiff against sliding past each other under pressure
-//               (examples/hydrostatic_tank/README.md).
+// All three are points origin + (i + 1/2) step on a grid (per axis); the staggered ones keep only the
+// points whose index sum i + j (+ k) is even, so that each particle sits in the hollow of the layer
+// below it, which makes the layers stiff against sliding past each other under pressure
+// (examples/hydrostatic_tank/README.md).
+//   Square:             step dx on every axis; cell volume dx^Dim.
+//   Hexagonal:          2D only: the equilateral triangle lattice, columns a = dx (4/3)^(1/4) apart
+//                       in a row (step a/2), rows c = dx (3/4)^(1/4) apart (a c = dx^2), stretched by
+//                       under 1 % so that a box holds a whole number of rows and, on average, of
+//                       columns; cell volume a c.
+//   Face Centred Cubic: 3D only: the close-packed FCC lattice in its cube axes, step s = dx / 2^(1/3)
+//                       (cell volume 2 s^3 = dx^3), stretched per axis by at most s / (2 L) (4 % at
+//                       a box edge L of 10 dx) so that a box holds a whole number of steps;
+//                       12 nearest neighbours at sqrt(2) s = 1.12 dx, layers s = 0.79 dx apart.
 #pragma once
 
 #include "core/Types.hpp"
@@ -19,16 +25,15 @@
 
 namespace plunge {
 
-enum class LatticeType { Square, Hexagonal };
+enum class LatticeType { Square, Hexagonal, FaceCentredCubic };
 
-LatticeType latticeTypeFromName(const std::string& name);  // "Square", "Hexagonal"
+LatticeType latticeTypeFromName(const std::string& name);  // "Square", "Hexagonal", "Face Centred Cubic"
 std::vector<std::string> latticeNames();
 
 struct Lattice {
   LatticeType type = LatticeType::Square;
   double dx = 0.0;
-  double columnSpacing = 0.0;  // a (Hexagonal)
-  double rowSpacing = 0.0;     // c (Hexagonal)
+  std::array<double, 3> step{};  // the grid's spacing per axis
 
   static Lattice square(double dx);
   // Fitted to a box of width W and height H (<= 0: not fitted): c = H / round(H / c0), a = W / (m +
@@ -36,11 +41,13 @@ struct Lattice {
   // area W H in all (to half a particle when the number of rows is odd). 2D only: the generators
   // throw in 3D.
   static Lattice hexagonal(double dx, double fitWidth = 0.0, double fitHeight = 0.0);
+  // Fitted to a box of edges `fit` (an entry <= 0: that axis not fitted): step_d = fit_d / round(fit_d
+  // / s), so the box holds its volume to half a particle. 3D only: the generators throw in 2D.
+  static Lattice faceCentredCubic(double dx, const std::array<double, 3>& fit = {0.0, 0.0, 0.0});
 
-  // Spacing along each axis: dx (Square); a, c (Hexagonal).
-  template <int Dim>
-  Vec<Dim> spacing() const;
-  // The volume each particle carries: dx^Dim (Square), a c (Hexagonal).
+  // Whether only the grid points with an even index sum are lattice points.
+  bool staggered() const { return type != LatticeType::Square; }
+  // The volume each particle carries: the grid cell, twice that when staggered.
   template <int Dim>
   double cellVolume() const;
 
@@ -69,59 +76,48 @@ struct Lattice {
 template <int Dim>
 inline void Lattice::requireDimension() const {
   if (Dim != 2 && type == LatticeType::Hexagonal)
-    throw std::invalid_argument("Geometry/Lattice = Hexagonal is implemented in 2D only; use Square in 3D");
-}
-
-template <int Dim>
-inline Vec<Dim> Lattice::spacing() const {
-  Vec<Dim> s;
-  for (int d = 0; d < Dim; ++d) s[d] = dx;
-  if (type == LatticeType::Hexagonal) {
-    s[0] = columnSpacing;
-    s[1] = rowSpacing;
-  }
-  return s;
+    throw std::invalid_argument("Geometry/Lattice = Hexagonal is implemented in 2D only; use Face Centred Cubic in 3D");
+  if (Dim != 3 && type == LatticeType::FaceCentredCubic)
+    throw std::invalid_argument("Geometry/Lattice = Face Centred Cubic is implemented in 3D only; use Hexagonal in 2D");
 }
 
 template <int Dim>
 inline double Lattice::cellVolume() const {
-  return type == LatticeType::Hexagonal ? columnSpacing * rowSpacing : std::pow(dx, Dim);
+  double v = staggered() ? 2.0 : 1.0;
+  for (int d = 0; d < Dim; ++d) v *= step[d];
+  return v;
 }
 
 template <int Dim>
 inline Vec<Dim> Lattice::offset(const std::array<long, Dim>& i) const {
   Vec<Dim> p{};
-  if (type == LatticeType::Square) {
-    for (int d = 0; d < Dim; ++d) p[d] = (static_cast<double>(i[d]) + 0.5) * dx;
-    return p;
-  }
-  const Vec<Dim> s = spacing<Dim>();
-  const bool odd = (i[1] % 2 + 2) % 2 == 1;
-  p[0] = (static_cast<double>(i[0]) + 0.25 + (odd ? 0.5 : 0.0)) * s[0];
-  p[1] = (static_cast<double>(i[1]) + 0.5) * s[1];
+  for (int d = 0; d < Dim; ++d) p[d] = (static_cast<double>(i[d]) + 0.5) * step[d];
   return p;
 }
 
 template <int Dim, class F>
 void Lattice::forEachPointIn(const Vec<Dim>& origin, const Vec<Dim>& lo, const Vec<Dim>& hi, F&& f) const {
   requireDimension<Dim>();
-  const Vec<Dim> s = spacing<Dim>();
   std::array<long, Dim> first, last, i;
   for (int d = 0; d < Dim; ++d) {
-    first[d] = static_cast<long>(std::floor((lo[d] - origin[d]) / s[d])) - 2;
-    last[d] = static_cast<long>(std::ceil((hi[d] - origin[d]) / s[d])) + 1;
+    first[d] = static_cast<long>(std::floor((lo[d] - origin[d]) / step[d])) - 2;
+    last[d] = static_cast<long>(std::ceil((hi[d] - origin[d]) / step[d])) + 1;
     if (last[d] < first[d]) return;
   }
   i = first;
   while (true) {
-    const Vec<Dim> o = offset<Dim>(i);
-    Vec<Dim> p;
-    bool inside = true;
-    for (int d = 0; d < Dim; ++d) {
-      p[d] = origin[d] + o[d];
-      inside = inside && p[d] >= lo[d] && p[d] < hi[d];
+    long sum = 0;
+    for (int d = 0; d < Dim; ++d) sum += i[d];
+    if (!staggered() || sum % 2 == 0) {
+      const Vec<Dim> o = offset<Dim>(i);
+      Vec<Dim> p;
+      bool inside = true;
+      for (int d = 0; d < Dim; ++d) {
+        p[d] = origin[d] + o[d];
+        inside = inside && p[d] >= lo[d] && p[d] < hi[d];
+      }
+      if (inside) f(p);
     }
-    if (inside) f(p);
     int d = 0;
     while (d < Dim && i[d] == last[d]) { i[d] = first[d]; ++d; }
     if (d == Dim) return;

@@ -191,8 +191,31 @@ std::vector<LayoutPoint<Dim>> Shape<Dim>::conformingLayout(double dx, int layers
       ++i[d];
     }
   }
+  int layersDone = 0;
+  double inner = 0.0;  // the measure of what the layers leave inside
   if constexpr (Dim == 3) {
-    throw std::invalid_argument("Layout = Conforming is implemented for 2D ellipses and boxes; use Lattice in 3D");
+    if (!allEqual<Dim>(half))
+      throw std::invalid_argument("Layout = Conforming is implemented for spheres, 2D ellipses and boxes; "
+                                  "use Lattice for a 3D ellipsoid");
+    // Shells at depths (k + 1/2) dx, each the golden-spiral points of a sphere (Swinbank & Purser
+    // 2006: z_m = 1 - (2 m + 1) / n, azimuth m times the golden angle), count = its area / dx^2, each
+    // point the volume of its shell's band / count, so the band volumes are exact.
+    const double R = half[0];
+    layersDone = std::max(0, std::min(layers, static_cast<int>(std::floor(R / dx + 1e-9))));
+    const double golden = M_PI * (3.0 - std::sqrt(5.0));
+    auto ball = [](double r) { return 4.0 * M_PI / 3.0 * r * r * r; };
+    for (int k = 0; k < layersDone; ++k) {
+      const double r = R - (k + 0.5) * dx;
+      const int count = std::max(1, static_cast<int>(std::lround(4.0 * M_PI * r * r / (dx * dx))));
+      const double volume = (ball(R - k * dx) - ball(R - (k + 1) * dx)) / count;
+      const double phase = k * golden * 0.5;  // neighbouring shells turned against each other
+      for (int m = 0; m < count; ++m) {
+        const double z = 1.0 - (2.0 * m + 1.0) / count, rho = std::sqrt(std::max(0.0, 1.0 - z * z));
+        const double phi = m * golden + phase;
+        pts.push_back({Vec<Dim>{r * rho * std::cos(phi), r * rho * std::sin(phi), r * z}, volume});
+      }
+    }
+    inner = ball(R - layersDone * dx);
   } else {
     const double a = half[0], b = half[1];
     // The ellipse sampled finely: its perimeter, and per ring the offset curve's arc length.
@@ -214,8 +237,8 @@ std::vector<LayoutPoint<Dim>> Shape<Dim>::conformingLayout(double dx, int layers
     const double A = measure(), P = arcLengths(0.0)[M];
     // Steiner's formula needs the depth within the smallest radius of curvature min(a,b)^2/max(a,b).
     const double rmin = std::pow(std::min(a, b), 2) / std::max(a, b);
-    int rings = std::max(0, std::min(layers, static_cast<int>(std::floor(rmin / dx + 1e-9))));
-    for (int k = 0; k < rings; ++k) {
+    layersDone = std::max(0, std::min(layers, static_cast<int>(std::floor(rmin / dx + 1e-9))));
+    for (int k = 0; k < layersDone; ++k) {
       const double depth = (k + 0.5) * dx;
       const std::vector<double> L = arcLengths(depth);
       const int count = std::max(1, static_cast<int>(std::lround(L[M] / dx)));
@@ -229,17 +252,21 @@ std::vector<LayoutPoint<Dim>> Shape<Dim>::conformingLayout(double dx, int layers
         pts.push_back({point(2.0 * M_PI * (j + f) / M, depth), volume});
       }
     }
-    // The interior below the rings, from the square lattice, sharing the inner parallel set's area.
-    const double inner = innerArea(A, P, rings * dx);
-    const std::size_t first = pts.size();
-    const Lattice square = Lattice::square(dx);
-    square.forEachPointIn<2>(Vec<2>{}, Vec<2>{-a, -b}, Vec<2>{a, b}, [&](const Vec<2>& p) {
-      if (signedDistance(p) < -rings * dx - (rings > 0 ? 0.25 * dx : 0.0)) pts.push_back({p, 0.0});
-    });
-    if (pts.size() == first && inner > 1e-12 * A) pts.push_back({Vec<2>{0.0, 0.0}, 0.0});
-    for (std::size_t k = first; k < pts.size(); ++k) pts[k].volume = inner / (pts.size() - first);
-    return pts;
+    inner = innerArea(A, P, layersDone * dx);
   }
+  // The interior below the layers, from the square lattice, sharing the inner parallel set's measure.
+  const std::size_t first = pts.size();
+  Vec<Dim> lo, hi;
+  for (int d = 0; d < Dim; ++d) {
+    lo[d] = -half[d];
+    hi[d] = half[d];
+  }
+  Lattice::square(dx).forEachPointIn<Dim>(Vec<Dim>{}, lo, hi, [&](const Vec<Dim>& p) {
+    if (signedDistance(p) < -layersDone * dx - (layersDone > 0 ? 0.25 * dx : 0.0)) pts.push_back({p, 0.0});
+  });
+  if (pts.size() == first && inner > 1e-12 * measure()) pts.push_back({Vec<Dim>{}, 0.0});
+  for (std::size_t k = first; k < pts.size(); ++k) pts[k].volume = inner / (pts.size() - first);
+  return pts;
 }
 
 template struct Shape<2>;

@@ -6,8 +6,9 @@
 //   Lattice:    the scene's lattice points inside the shape (a staircase surface);
 //   Conforming: layers that follow the surface at the particle spacing (rings of an ellipse at
 //               depths (k + 1/2) dx, each particle the area of its band / the ring's count, so
-//               the band areas are exact by Steiner's formula), the interior filled from the
-//               lattice. A box's conforming layout is its square lattice fitted to the edges.
+//               the band areas are exact by Steiner's formula; shells of a sphere likewise, golden
+//               spiral points one per dx^2), the interior filled from the square lattice. A box's
+//               conforming layout is its square lattice fitted to the edges.
 #pragma once
 
 #include "core/Geometry.hpp"

@@ -104,7 +104,7 @@ RCP<const ParameterList> blockValidParameters(int dim) {
     b->set("Layout", "Lattice",
            "Body: its particles from the scene's lattice inside the shape (Lattice: staircase surface) or "
            "Conforming: layers that follow the surface at the particle spacing, the interior from the lattice "
-           "(2D; a box's is its lattice fitted to its edges)",
+           "(ellipses in 2D, spheres in 3D; a box's is its lattice fitted to its edges)",
            oneOf({"Lattice", "Conforming"}));
     b->set("Conforming Layers", 0,
            "Body, Layout = Conforming: number of surface-following layers (0: as many as the kernel support "
@@ -167,8 +167,10 @@ RCP<const ParameterList> sceneValidParameters() {
             "Square: points (i + 1/2) dx from each block's lower corner, volume dx^Dim each; Hexagonal "
             "(2D): the triangle lattice, rows ~0.93 dx and columns ~1.07 dx apart, odd rows offset by half "
             "a column, fitted by under 1 % to the first fluid box (whole rows, its exact area), volume "
-            "= cell area each; particles sit in the hollows of the row below, which keeps rows at rest "
-            "from sliding (examples/hydrostatic_tank)",
+            "= cell area each; Face Centred Cubic (3D): the close-packed lattice in its cube axes, layers "
+            "0.79 dx apart, fitted to the first fluid box, volume dx^3 each. On the staggered lattices "
+            "particles sit in the hollows of the layer below, which keeps layers at rest from sliding "
+            "(examples/hydrostatic_tank)",
             oneOf(latticeNames()));
     ParameterList& blocks = geo.sublist(
         "Blocks", false,
@@ -418,13 +420,17 @@ void validateScene(ParameterList& p, const std::string& source) {
       throw InputError(source + ": parameter 'Output/Fields' names an unknown field '" + f +
                        "'. Allowed: position, velocity, pressure, density, kind, body, id");
   checkLinearSolverNames(p.sublist("Linear Solver"), source);
-  if (p.sublist("Geometry").get<std::string>("Lattice") == "Hexagonal") {
-    if (dim != 2)
-      throw InputError(source + ": 'Geometry/Lattice' = Hexagonal is implemented in 2D only (Domain/Dimension is " +
-                       std::to_string(dim) + "); use Square");
+  const std::string lattice = p.sublist("Geometry").get<std::string>("Lattice");
+  if (lattice != "Square") {
+    const int latticeDim = lattice == "Hexagonal" ? 2 : 3;
+    if (dim != latticeDim)
+      throw InputError(source + ": 'Geometry/Lattice' = " + lattice + " is implemented in " +
+                       std::to_string(latticeDim) + "D only (Domain/Dimension is " + std::to_string(dim) +
+                       "); use Square or " + (dim == 2 ? "Hexagonal" : "Face Centred Cubic"));
     if (!p.sublist("Domain").get<std::string>("Periodic").empty())
-      throw InputError(source + ": 'Geometry/Lattice' = Hexagonal with 'Domain/Periodic' axes is not supported "
-                       "(a period would need a whole number of hexagonal columns and rows); use Square");
+      throw InputError(source + ": 'Geometry/Lattice' = " + lattice +
+                       " with 'Domain/Periodic' axes is not supported (a period would need a whole number of "
+                       "lattice cells); use Square");
   }
   // Extrapolated wall rows make the PPE matrix non-symmetric: CG breaks down on it.
   const auto& solver = p.sublist("Linear Solver");

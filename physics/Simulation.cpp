@@ -32,17 +32,20 @@ bool isFluid(const ParticleSet<Dim>& ps, std::size_t a) {
 Lattice sceneLattice(const ParameterList& scene) {
   const auto& geo = scene.sublist("Geometry");
   const double dx = geo.get<double>("Particle Spacing");
-  if (latticeTypeFromName(geo.get<std::string>("Lattice")) == LatticeType::Square) return Lattice::square(dx);
-  // Hexagonal: fitted to the first fluid box.
+  const LatticeType type = latticeTypeFromName(geo.get<std::string>("Lattice"));
+  if (type == LatticeType::Square) return Lattice::square(dx);
+  // Staggered lattices are fitted to the first fluid box.
+  std::array<double, 3> fit{};
   const auto& blocks = geo.sublist("Blocks");
   for (auto it = blocks.begin(); it != blocks.end(); ++it) {
     const auto& b = blocks.sublist(blocks.name(it));
     if (b.get<std::string>("Kind") != "Fluid" || b.get<std::string>("Shape") != "Box") continue;
     const auto& lo = b.get<Array<double>>("Lower Corner");
     const auto& hi = b.get<Array<double>>("Upper Corner");
-    return Lattice::hexagonal(dx, hi[0] - lo[0], hi[1] - lo[1]);
+    for (int d = 0; d < lo.size() && d < 3; ++d) fit[d] = hi[d] - lo[d];
+    break;
   }
-  return Lattice::hexagonal(dx);
+  return type == LatticeType::Hexagonal ? Lattice::hexagonal(dx, fit[0], fit[1]) : Lattice::faceCentredCubic(dx, fit);
 }
 
 template <int Dim>

@@ -262,7 +262,7 @@ def comparison_plots(results, fig_dir, groups):
         for name in members:
             h, m = results[name]
             if scale is None:
-                norm = m["D"] if key in ("penetration", "splash", "axis_level") else m["area"]
+                norm = m["D"] if key in ("penetration", "splash", "axis_level") else m["measure"]
             else:
                 norm = 1.0 / scale
             ax.plot(h[tkey] * 1e3, h[key] / norm, label=name, lw=1.2)
@@ -284,49 +284,6 @@ def comparison_plots(results, fig_dir, groups):
         plt.close(fig)
         files.append(path)
     return files
-
-
-def strip(case_dir, m, path):
-    """Particles at the snapshots nearest to each phase, around the body."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    try:
-        paths = vc.snapshot_paths(case_dir)
-    except SystemExit:
-        return None
-    import h5py
-    times = []
-    for p in paths:
-        with h5py.File(p, "r") as f:
-            times.append(float(f.attrs["time"]))
-    times = np.array(times)
-    phases = [(k, v) for k, v in m["phases"].items() if np.isfinite(v)]
-    if not phases:
-        return None
-    fig, axs = plt.subplots(1, len(phases), figsize=(2.6 * len(phases), 3.6), squeeze=False)
-    D = m["D"]
-    for ax, (label, tp) in zip(axs[0], phases):
-        d = vc.load_snapshot(paths[int(np.argmin(abs(times - tp)))])
-        x, kind = d["position"], d["kind"]
-        body = x[kind == 2]
-        cx, cy = body[:, 0].mean(), body[:, 1].mean()
-        near = (abs(x[:, 0] - cx) < 3 * D) & (x[:, 1] > cy - 2 * D) & (x[:, 1] < 3 * D)
-        size = max(0.05, 60.0 * (m["dx"] / D) ** 2 * 40)
-        for k, colour in ((0, "tab:blue"), (1, "0.5"), (2, "k")):
-            sel = near & (kind == k)
-            ax.scatter(x[sel, 0] / D, x[sel, 1] / D, s=size, c=colour, linewidths=0)
-        ax.axhline(0.0, color="0.7", lw=0.5)
-        ax.set_xlim((cx - 3 * D) / D, (cx + 3 * D) / D)
-        ax.set_ylim(cy / D - 2, 3)
-        ax.set_aspect("equal")
-        ax.set_title(f"{label}\nt = {d['time'] * 1e3:.0f} ms", fontsize=8)
-        ax.tick_params(labelsize=6)
-    axs[0][0].set_ylabel("y / D")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
 
 
 SUMMARY_COLUMNS = [
@@ -428,7 +385,7 @@ def main():
     if results:
         files = comparison_plots(results, os.path.join(out, "figures"), groups)
         for name, (h, m) in results.items():
-            p = strip(os.path.join(out, "cases", name), m, os.path.join(out, "figures", f"strip_{name}.png"))
+            p = water_entry.strip(os.path.join(out, "cases", name), m, os.path.join(out, "figures", f"strip_{name}.png"))
             if p:
                 files.append(p)
         print(f"[study] {len(files)} figures in {os.path.join(out, 'figures')}")

@@ -3,7 +3,7 @@
 scene): histories, the cavity's seal and its type, the energy transferred to the fluid and the
 phases of the entry (Nair & Tomar 2016, section 4.1, figure 2). Used by scripts/study.py; on its
 own:
-    water_entry.py OUTPUT_DIR [--plot energy.png]      prints the measurements
+    water_entry.py OUTPUT_DIR [--plot energy.png] [--strip strip.png]   prints the measurements
 
 Conventions: the undisturbed surface is Output/Cavity/Surface Level; t = 0 is first contact (the
 body starts touching the surface); penetration = how far the body has moved down since then.
@@ -32,7 +32,7 @@ Phases (times, s; NaN where not found), in the order of the paper's figure 2:
   jets        the splash (highest fluid above the surface) first reaches half the body's
               equal-area diameter: the jets have left the neck of the impact (the paper's point b);
   separation  the first time the open cavity below the surface exceeds SEPARATION_FRACTION of the
-              body's area: the water has left the body's upper surface (points c-d);
+              body's area (volume in 3D): the water has left the body's upper surface (points c-d);
   widest      the largest open cavity (area below the surface) between separation and seal (the
               paper's fluid-KE minimum, d-e);
   seal        above (e);
@@ -73,6 +73,7 @@ def scene_values(out_dir):
     def numbers(text):
         return [float(v) for v in text.strip("{} ").split(",") if v.strip()]
 
+    dim = int(params(sub(root, "Domain"))["Dimension"])
     fluid = params(sub(root, "Fluid"))
     blocks = sub(sub(root, "Geometry"), "Blocks")
     body = next(params(b) for b in blocks if b.tag == "ParameterList" and params(b).get("Kind") == "Body")
@@ -82,9 +83,12 @@ def scene_values(out_dir):
         "rho": float(fluid["Density"]),
         "g": math.sqrt(sum(v * v for v in numbers(fluid["Gravity"]))),
         "body_density": float(body["Density"]),
+        "dim": dim,
         "semi_axes": semi,
-        "area": math.pi * semi[0] * semi[1] if body.get("Shape", "Box") == "Ellipsoid" else float("nan"),
-        "D": 2.0 * math.sqrt(semi[0] * semi[1]),  # the equal-area circle's diameter
+        # the body's area (2D) or volume (3D), and the equal-area circle's (equal-volume sphere's) diameter
+        "measure": (math.pi if dim == 2 else 4.0 * math.pi / 3.0) * math.prod(semi)
+                   if body.get("Shape", "Box") == "Ellipsoid" else float("nan"),
+        "D": 2.0 * math.prod(semi) ** (1.0 / dim),
         "surface": float(cavity.get("Surface Level", 0.0)),
         "dx": float(params(sub(root, "Geometry"))["Particle Spacing"]),
     }
@@ -131,8 +135,9 @@ def analyse(out_dir):
     diag = vc.read_csv(os.path.join(out_dir, "diagnostics.csv"))
     cav = vc.read_csv(os.path.join(out_dir, "cavity.csv"))
     t = body["time"]
-    mass = s["body_density"] * s["area"]
-    y0 = body["y"][0]
+    mass = s["body_density"] * s["measure"]
+    up = "xyz"[s["dim"] - 1]  # the vertical axis: y in 2D, z in 3D
+    y0 = body[up][0]
     # Fluid energies from diagnostics.csv (step 1 on), with the step-0 state taken as its first row's
     # potential energy and no kinetic energy (the water starts at rest).
     td = np.concatenate([[0.0], diag["time"]])
@@ -141,13 +146,13 @@ def analyse(out_dir):
     transferred = fluid_ke + fluid_pe - fluid_pe[0]
     h = {
         "time": t,
-        "penetration": y0 - body["y"],
-        "vy": body["vy"],
-        "omega": body["wz"],
+        "penetration": y0 - body[up],
+        "vy": body["v" + up],  # vertical velocity
+        "omega": body["wz"] if s["dim"] == 2 else np.sqrt(body["wx"] ** 2 + body["wy"] ** 2 + body["wz"] ** 2),
         "p_probe": body["p_probe"],
         "p_probe_mean": time_mean(body["p_probe"], t, 2e-4),  # for plots and fixed-time values
-        "drag": body["fy"],  # the fluid's vertical force on the body [N/m]
-        "deceleration": (body["fy"] / mass) / s["g"],  # upward acceleration by the fluid, in g
+        "drag": body["f" + up],  # the fluid's vertical force on the body [N/m in 2D, N in 3D]
+        "deceleration": (body["f" + up] / mass) / s["g"],  # upward acceleration by the fluid, in g
         "ke_body": body["ke_trans"] + body["ke_rot"],
         "ke_trans": body["ke_trans"],
         "fluid_time": td,
@@ -160,7 +165,7 @@ def analyse(out_dir):
         "jet": cav["jet"],
         "axis_level": cav.get("axis_level", np.full(len(cav["time"]), np.nan)),
     }
-    m = {"D": s["D"], "dx": s["dx"], "area": s["area"], "mass": mass, "ke0": float(h["ke_body"][0])}
+    m = {"D": s["D"], "dx": s["dx"], "measure": s["measure"], "mass": mass, "ke0": float(h["ke_body"][0])}
     ip = int(np.argmax(h["p_probe"]))
     m["peak_pressure"], m["t_peak"] = float(h["p_probe"][ip]), float(t[ip])
     # The probe pressure peaks at the first step (the impact singularity of potential theory: its
@@ -173,7 +178,7 @@ def analyse(out_dir):
     m["t_end"] = float(t[-1])
 
     # Seal: the body detached from the atmosphere with an air bubble on it.
-    area = s["area"]
+    area = s["measure"]
     off = cav["connected"] < 0.5
     opened = np.maximum.accumulate(~off)  # the body has touched the atmosphere below the surface
     candidate = off & opened & (cav["time"] > 0)
@@ -187,14 +192,14 @@ def analyse(out_dir):
         i = int(np.argmax(sealed))
         ts = float(cav["time"][i])
         m["seal_time"] = ts
-        top = s["surface"] - (at(ts, t, body["y"]) + s["semi_axes"][1])
+        top = s["surface"] - (at(ts, t, body[up]) + s["semi_axes"][-1])
         if cav["attached_volume"][i] > 0:
             m["seal_x"] = float(cav["seal_x"][i])
-            m["seal_depth"] = s["surface"] - float(cav["seal_y"][i])
+            m["seal_depth"] = s["surface"] - float(cav["seal_" + up][i])
         else:
             m["seal_x"], m["seal_depth"] = at(ts, t, body["x"]), top
         m["body_top_depth_at_seal"] = top
-        speed = abs(at(ts, t, body["vy"]))
+        speed = abs(at(ts, t, body["v" + up]))
         m["seal_type"] = seal_type(m["seal_depth"], top, speed, s["g"], s["D"])
         m["seal_to_body"] = top - m["seal_depth"]
         m["vy_at_seal"] = -speed
@@ -254,10 +259,58 @@ def plot_energy(h, m, ax, title=""):
     ax.legend(fontsize=7, loc="center right")
 
 
+def strip(case_dir, m, path):
+    """Particles at the snapshots nearest to each phase, around the body (in 3D those within a
+    spacing of the vertical mid-plane y = body centre: a section through the cavity)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    try:
+        paths = vc.snapshot_paths(case_dir)
+    except SystemExit:
+        return None
+    import h5py
+    times = []
+    for p in paths:
+        with h5py.File(p, "r") as f:
+            times.append(float(f.attrs["time"]))
+    times = np.array(times)
+    phases = [(k, v) for k, v in m["phases"].items() if np.isfinite(v)]
+    if not phases:
+        return None
+    fig, axs = plt.subplots(1, len(phases), figsize=(2.6 * len(phases), 3.6), squeeze=False)
+    D = m["D"]
+    for ax, (label, tp) in zip(axs[0], phases):
+        d = vc.load_snapshot(paths[int(np.argmin(abs(times - tp)))])
+        x, kind = d["position"], d["kind"]
+        up = x.shape[1] - 1  # the vertical axis
+        body = x[kind == 2]
+        cx, cy = body[:, 0].mean(), body[:, up].mean()
+        near = (abs(x[:, 0] - cx) < 3 * D) & (x[:, up] > cy - 2 * D) & (x[:, up] < 3 * D)
+        if up == 2:
+            near &= abs(x[:, 1] - body[:, 1].mean()) < m["dx"]
+        size = max(0.05, 60.0 * (m["dx"] / D) ** 2 * 40)
+        for k, colour in ((0, "tab:blue"), (1, "0.5"), (2, "k")):
+            sel = near & (kind == k)
+            ax.scatter(x[sel, 0] / D, x[sel, up] / D, s=size, c=colour, linewidths=0)
+        ax.axhline(0.0, color="0.7", lw=0.5)
+        ax.set_xlim((cx - 3 * D) / D, (cx + 3 * D) / D)
+        ax.set_ylim(cy / D - 2, 3)
+        ax.set_aspect("equal")
+        ax.set_title(f"{label}\nt = {d['time'] * 1e3:.0f} ms", fontsize=8)
+        ax.tick_params(labelsize=6)
+    axs[0][0].set_ylabel(("y" if up == 1 else "z") + " / D")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("out_dir")
     ap.add_argument("--plot", help="PNG of the energy history with the phases")
+    ap.add_argument("--strip", help="PNG of the particles at the phases (a section through the body in 3D)")
     a = ap.parse_args()
     h, m = analyse(a.out_dir)
     for k, v in m.items():
@@ -272,6 +325,8 @@ def main():
         fig, ax = plt.subplots(figsize=(8, 5))
         plot_energy(h, m, ax, os.path.basename(a.out_dir.rstrip("/")))
         vc.save_figure(fig, a.plot)
+    if a.strip:
+        print(strip(a.out_dir, m, a.strip) or f"{a.out_dir}: no snapshots or phases for a strip")
 
 
 if __name__ == "__main__":

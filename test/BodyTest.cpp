@@ -87,6 +87,44 @@ TEST(Shape, ConformingLayoutCarriesTheExactAreaAndFollowsTheSurface) {
   EXPECT_NEAR(total(e.conformingLayout(dx, 4), 0), M_PI * 0.4 * 0.2, 1e-12);
 }
 
+// A sphere's conforming layout: shells at depths (k + 1/2) dx with one particle per dx^2 of their
+// area, the exact volume, the centre of mass at the centre, the point-mass inertia within the ring
+// quadrature's O(dx^2), every shell particle's nearest neighbour within 25 % of dx (the golden
+// spiral is uniform to that) and no two particles closer than half a spacing.
+TEST(Shape, ConformingSphereIsShellsAtTheSpacing) {
+  const double R = 0.5, dx = 0.05;
+  const Shape<3> sphere{ShapeType::Ellipsoid, {R, R, R}};
+  const auto pts = sphere.conformingLayout(dx, 4);
+  double volume = 0.0, I = 0.0;
+  Vec<3> com{};
+  for (const auto& p : pts) {
+    volume += p.volume;
+    I += p.volume * (p.x[0] * p.x[0] + p.x[1] * p.x[1]);
+    for (int d = 0; d < 3; ++d) com[d] += p.volume * p.x[d];
+  }
+  EXPECT_NEAR(volume, 4.0 * M_PI / 3.0 * R * R * R, 1e-12);
+  EXPECT_LT(std::hypot(com[0], com[1], com[2]) / volume, 1e-3 * dx);
+  const double exact = 8.0 * M_PI / 15.0 * std::pow(R, 5);  // integral of x^2 + y^2 over the ball
+  std::cout << "conforming sphere R/dx = " << R / dx << ": " << pts.size() << " particles, point-mass "
+            << "moment error " << I / exact - 1 << "\n";
+  EXPECT_LT(std::abs(I / exact - 1), 2.0 * std::pow(dx / R, 2));
+  int outer = 0;
+  for (const auto& p : pts) {
+    const double r = std::hypot(p.x[0], p.x[1], p.x[2]);
+    outer += std::abs(r - (R - 0.5 * dx)) < 1e-9;
+    double nearest = 1e9;
+    for (const auto& q : pts)
+      if (&q != &p) nearest = std::min(nearest, std::hypot(p.x[0] - q.x[0], p.x[1] - q.x[1], p.x[2] - q.x[2]));
+    ASSERT_GT(nearest, 0.5 * dx) << "overlap at r = " << r;
+    if (r > R - 4 * dx) {
+      ASSERT_GT(nearest, 0.75 * dx) << "shell particle at r = " << r;
+      ASSERT_LT(nearest, 1.25 * dx) << "shell particle at r = " << r;
+    }
+  }
+  EXPECT_EQ(outer, std::lround(4 * M_PI * std::pow(R - 0.5 * dx, 2) / (dx * dx)));
+  EXPECT_THROW((Shape<3>{ShapeType::Ellipsoid, {R, R, 0.5 * R}}.conformingLayout(dx, 4)), std::invalid_argument);
+}
+
 TEST(Shape, LatticeLayoutIsAStaircaseWithinHalfASpacing) {
   const double R = 0.5, dx = 0.05;
   const auto pts = ellipse(R, R).latticeLayout(Lattice::square(dx));

@@ -119,6 +119,10 @@ add_test(NAME check:hexagonal-lattice-3d-fails
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> check ${CMAKE_CURRENT_SOURCE_DIR}/data/tank3d.xml --set "Geometry/Lattice=Hexagonal")
 set_tests_properties(check:hexagonal-lattice-3d-fails PROPERTIES LABELS params
   PASS_REGULAR_EXPRESSION "Hexagonal is implemented in 2D only.*exit status [1-9]")
+add_test(NAME check:fcc-lattice-2d-fails
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> check ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/scene.xml --set "Geometry/Lattice=Face Centred Cubic")
+set_tests_properties(check:fcc-lattice-2d-fails PROPERTIES LABELS params
+  PASS_REGULAR_EXPRESSION "Face Centred Cubic is implemented in 3D only.*exit status [1-9]")
 add_test(NAME check:hexagonal-lattice-periodic-fails
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> check ${PROJECT_SOURCE_DIR}/examples/taylor_green/scene.xml --set "Geometry/Lattice=Hexagonal")
 set_tests_properties(check:hexagonal-lattice-periodic-fails PROPERTIES LABELS params
@@ -198,6 +202,9 @@ if(PLUNGE_PVPYTHON)
   add_test(NAME paraview:xdmf COMMAND ${PLUNGE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/paraview_read.py
            ${CMAKE_CURRENT_BINARY_DIR}/run-hydrostatic_tank/particles.xmf)
   set_tests_properties(paraview:xdmf PROPERTIES LABELS regression DEPENDS run:hydrostatic_tank)
+  add_test(NAME paraview:xdmf-3d COMMAND ${PLUNGE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/paraview_read.py
+           ${CMAKE_CURRENT_BINARY_DIR}/run-tank3d/particles.xmf 3)
+  set_tests_properties(paraview:xdmf-3d PROPERTIES LABELS regression DEPENDS run:tank3d)
 else()
   message(STATUS "pvpython not found: the ParaView XDMF test is skipped (apt-get install paraview to run it)")
 endif()
@@ -247,12 +254,13 @@ set_tests_properties(verify:cylinder_entry-study PROPERTIES LABELS verification 
 # form against integration, momentum shared with the added mass, the added mass past the equator.
 add_test(NAME model:von_karman COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/von_karman_check.py)
 set_tests_properties(model:von_karman PROPERTIES LABELS unit)
-# The paper's sphere (examples/sphere_entry) at D/dx = 10 through its deceleration peak (3 ms):
-# the entry peak within the issue's 15 % of the von Karman model (scripts/von_karman.py).
-set(dir ${CMAKE_CURRENT_BINARY_DIR}/verify-sphere_entry-coarse)
-add_test(NAME verify:sphere_entry-coarse
-  COMMAND sh -c "$<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/sphere_entry/scene.xml --output ${dir} --set 'Geometry/Particle Spacing=0.00254' --set 'Time Stepping/End Time=0.003' > ${dir}.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/von_karman.py ${dir} --tolerance 0.15 --plot ${dir}.png")
-set_tests_properties(verify:sphere_entry-coarse PROPERTIES LABELS verification TIMEOUT 600)
+# The paper's sphere (examples/sphere_entry, the conforming layout, starting D/4 above the water)
+# at D/dx = 14 through its deceleration peak (2.6 ms after contact): the peak within the issue's
+# 15 % of the von Karman model (scripts/von_karman.py).
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/verify-sphere_entry)
+add_test(NAME verify:sphere_entry
+  COMMAND sh -c "$<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/sphere_entry/scene.xml --output ${dir} --set 'Geometry/Particle Spacing=0.0018142857' --set 'Time Stepping/End Time=0.0065' > ${dir}.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/von_karman.py ${dir} --tolerance 0.15 --plot ${dir}.png")
+set_tests_properties(verify:sphere_entry PROPERTIES LABELS verification TIMEOUT 900)
 # The dam break computed by the 3D code (examples/dam_break/slab3d.xml, a periodic slab at L/20):
 # its front within the 2D front's own change from L/20 to L/40 of the 2D code's at L/20.
 set(dir ${CMAKE_CURRENT_BINARY_DIR}/verify-dam_break-slab3d)

@@ -56,7 +56,7 @@ TEST(Geometry, WallLayersAroundAnOpenTank) {
 TEST(Geometry, HexagonalLatticeFillsTheBoxAndWallsContinueIt) {
   const double dx = 0.02, W = 1.0, H = 1.0;
   const Lattice lattice = Lattice::hexagonal(dx, W, H);
-  const Vec<2> s = lattice.spacing<2>();
+  const Vec<2> s{2.0 * lattice.step[0], lattice.step[1]};  // a, c
   EXPECT_NEAR(s[0] * s[1], dx * dx, 0.01 * dx * dx);
   EXPECT_NEAR(s[0] / s[1], 2.0 / std::sqrt(3.0), 0.01 * 2.0 / std::sqrt(3.0));
   EXPECT_NEAR(H / s[1], std::round(H / s[1]), 1e-9);  // whole rows
@@ -116,4 +116,54 @@ TEST(Geometry, LatticeNeighbourOffsetsMatchAFilledBox) {
       EXPECT_EQ(box, offsets);
     }
   }
+}
+
+// Face-centred cubic lattice fitted to a box: the box's volume to half a particle, steps within 4 %
+// of dx / 2^(1/3), every interior particle with its 12 nearest neighbours at sqrt(2) step, wall
+// layers that continue the lattice without overlaps, and neighbour offsets as in the filled box.
+TEST(Geometry, FaceCentredCubicLatticeFillsTheBoxAndWallsContinueIt) {
+  const double dx = 0.02;
+  const Vec<3> lo{0.0, 0.0, 0.0}, hi{0.3, 0.25, 0.2};
+  const Lattice lattice = Lattice::faceCentredCubic(dx, {hi[0], hi[1], hi[2]});
+  const double s0 = dx / std::cbrt(2.0);
+  for (int d = 0; d < 3; ++d) {
+    EXPECT_NEAR(lattice.step[d], s0, 0.04 * s0);
+    EXPECT_NEAR(hi[d] / lattice.step[d], std::round(hi[d] / lattice.step[d]), 1e-9);  // whole steps
+  }
+  const auto fluid = fillBox<3>(lo, hi, lattice);
+  EXPECT_NEAR(fluid.size() * lattice.cellVolume<3>(), hi[0] * hi[1] * hi[2], 0.5 * lattice.cellVolume<3>() + 1e-15);
+  BoxFaces<3> faces = {{{true, true}, {true, false}, {true, true}}};  // all but the top
+  const auto walls = wallLayers<3>(lo, {hi[0], 0.3, hi[2]}, lattice, 3, faces);
+  std::vector<Vec<3>> all = fluid;
+  all.insert(all.end(), walls.begin(), walls.end());
+  const double edge = std::sqrt(2.0) * s0;
+  auto dist = [](const Vec<3>& p, const Vec<3>& q) { return std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]); };
+  for (const auto& p : all) {
+    bool interior = true;
+    for (int d = 0; d < 3; ++d) interior = interior && p[d] > -2 * dx && p[d] < hi[d] + 2 * dx;
+    if (!interior || p[1] > hi[1] - 2 * dx) continue;
+    double nearest = 1e9;
+    int edges = 0;
+    for (const auto& q : all) {
+      const double r = dist(p, q);
+      if (r == 0.0) continue;
+      nearest = std::min(nearest, r);
+      edges += r < 1.05 * edge;
+    }
+    ASSERT_GT(nearest, 0.95 * edge) << "overlap at " << p[0] << ", " << p[1] << ", " << p[2];
+    ASSERT_EQ(edges, 12) << "not twelve neighbours at " << p[0] << ", " << p[1] << ", " << p[2];
+  }
+  const double R = 2.95 * dx;
+  const Vec<3> centre{0.15, 0.125, 0.1};
+  std::size_t c = 0;
+  for (std::size_t i = 0; i < fluid.size(); ++i)
+    if (dist(fluid[i], centre) < dist(fluid[c], centre)) c = i;
+  std::multiset<long> box, offsets;
+  for (const auto& q : fluid) {
+    const double r = dist(q, fluid[c]);
+    if (r > 0.0 && r < R) box.insert(std::lround(r / dx * 1e4));
+  }
+  lattice.forEachNeighbour<3>(R, [&](double r) { offsets.insert(std::lround(r / dx * 1e4)); });
+  EXPECT_EQ(box, offsets);
+  EXPECT_THROW(fillBox<2>({0, 0}, {1, 1}, Lattice::faceCentredCubic(dx)), std::invalid_argument);
 }

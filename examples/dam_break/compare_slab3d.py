@@ -1,9 +1,9 @@
 #!/usr/bin/python3
-"""The 3D dam break (slab3d.xml: the column as a periodic slab, a 2D flow computed by the 3D code)
-against the 2D scene: is the 3D code's front as close to the 2D code's as the 2D front is to itself
-at half the spacing?
+"""The 3D dam break (slab3d.xml: the column as a periodic slab, a 2D flow computed by the 3D code;
+box3d.xml: the column in a closed box, 2D away from its side walls) against the 2D scene: is the 3D
+code's front as close to the 2D code's as the 2D front is to itself at half the spacing?
 
-Usage: compare_slab3d.py SLAB3D_DIR DIR_2D DIR_2D_HALF_DX [--plot out.png]
+Usage: compare_slab3d.py DIR_3D DIR_2D DIR_2D_HALF_DX [--plot out.png] [--label "3D box"]
 The fronts Z = x_front / L come from compare.py's front_curve() on each run's snapshots, at the 3D run's
 snapshot times T = t sqrt(2g/L) <= 3 (the 2D runs interpolated there). Passes (exit 0) when the mean
 |Z_3D - Z_2D| / Z_2D is at most the mean |Z_2D - Z_2D(dx/2)| / Z_2D(dx/2): the two codes then agree
@@ -26,6 +26,7 @@ def main():
     ap.add_argument("run2d")
     ap.add_argument("run2d_fine")
     ap.add_argument("--plot")
+    ap.add_argument("--label", default="3D slab", help="the 3D run's name in the plot")
     args = ap.parse_args()
     T3, Z3, dx3 = dam.front_curve(args.slab3d)
     T2, Z2, dx2 = dam.front_curve(args.run2d)
@@ -49,7 +50,7 @@ def main():
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         fig, ax = plt.subplots(figsize=(7, 5), dpi=110)
-        ax.plot(T3, Z3, "-", label=f"3D slab, dx = {dx3:g}")
+        ax.plot(T3, Z3, "-", label=f"{args.label}, dx = {dx3:g}")
         ax.plot(T2, Z2, "--", label=f"2D, dx = {dx2:g}")
         ax.plot(Tf, Zf, ":", label=f"2D, dx = {dxf:g}")
         ax.set(xlabel=r"$T = t\sqrt{2g/L}$", ylabel=r"$Z = x_{front}/L$", xlim=(0, dam.T_MAX * 1.05),

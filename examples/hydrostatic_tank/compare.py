@@ -1,12 +1,14 @@
 #!/usr/bin/python3
-"""Hydrostatic tank: compare the fluid pressure of the last snapshot with p = rho g (H - y)
-(rho = 1000, g = 9.81, H and width W = the "Water" block's Upper Corner y and x; defaults 1.0).
+"""Hydrostatic tank: compare the fluid pressure of the last snapshot with p = rho g (H - z), z the
+vertical (last) axis: y in 2D, z in 3D (rho = 1000, g = 9.81, H and the widths = the "Water"
+block's Upper Corner; defaults 1.0).
 
-Only particles away from the first particle row are compared: more than 1.5 dx below the free
-surface (the top particle of their column of width 2 dx, which holds a top-row particle on the
-square and on the hexagonal lattice, whose columns are 1.07 dx apart) and with x in [3 dx, W - 3 dx].
+Only particles away from the first particle layer are compared: more than 1.5 dx below the free
+surface (the top particle of their column of width 2 dx per horizontal axis, which holds a top-layer
+particle on the square, hexagonal and face-centred cubic lattices, whose neighbours in a layer are
+at most 1.12 dx apart) and at least 3 dx from every side wall.
 Targets: max |p - exact| / (rho g H) <= 1 %; max over the run of diagnostics max_speed
-< 1e-3 sqrt(g H); free-surface flatness (std of the top-row heights about their mean) < 0.1 dx.
+< 1e-3 sqrt(g H); free-surface flatness (std of the top-layer heights about their mean) < 0.1 dx.
 With Time Stepping/Settling Time the run starts at t < 0 with damped settling; the speed target
 is checked on t >= 0 (from rest at the settled state) and the settling phase is reported apart.
 Usage: compare.py DIR [--plot out.png]
@@ -30,21 +32,26 @@ def main():
     args = vc.compare_arguments(__doc__, "hydrostatic_tank")
 
     dx = vc.read_param(args.dir, "Particle Spacing")
-    upper = vc.read_param(args.dir, "Upper Corner", within="Water", default=np.array([1.0, 1.0]))
-    W, H = float(upper[0]), float(upper[1])
     snap = vc.load_snapshot(vc.snapshot_paths(args.dir)[-1])
     fluid = snap["kind"] == 0
-    x, y = snap["position"][fluid, 0], snap["position"][fluid, 1]
+    pos = snap["position"][fluid]
+    dim = pos.shape[1]
+    upper = vc.read_param(args.dir, "Upper Corner", within="Water", default=np.ones(dim))
+    widths, H = [float(w) for w in upper[:-1]], float(upper[-1])
+    horizontal, y = pos[:, :-1], pos[:, -1]
     p = snap["pressure"][fluid]
-    print(f"last snapshot: step {snap['step']}, t = {snap['time']:.4g} s; dx = {dx:g}, H = {H:g}, W = {W:g}")
+    print(f"last snapshot: step {snap['step']}, t = {snap['time']:.4g} s; dx = {dx:g}, H = {H:g}, "
+          f"widths = {', '.join(f'{w:g}' for w in widths)}")
 
-    # top row: highest fluid particle of each column of width 2 dx
-    col = np.floor(x / (2 * dx)).astype(int)
-    cols = np.unique(col)
-    top = np.array([y[col == c].max() for c in cols])
-    surface = dict(zip(cols, top))
-    below = np.array([surface[c] for c in col]) - y > 1.5 * dx
-    sel = below & (x >= 3 * dx) & (x <= W - 3 * dx)
+    # top layer: highest fluid particle of each column of width 2 dx
+    col = np.floor(horizontal / (2 * dx)).astype(int)
+    cols, which = np.unique(col, axis=0, return_inverse=True)
+    which = which.ravel()
+    top = np.full(len(cols), -np.inf)
+    np.maximum.at(top, which, y)
+    below = top[which] - y > 1.5 * dx
+    away = np.all((horizontal >= 3 * dx) & (horizontal <= np.array(widths) - 3 * dx), axis=1)
+    sel = below & away
     exact = RHO * G * (H - y)
     err = np.abs(p - exact) / (RHO * G * H)
     print(f"compared {sel.sum()} of {fluid.sum()} fluid particles")
@@ -66,7 +73,7 @@ def main():
               f"{diag['max_speed'][settling].max():.4g} m/s, at t = 0 {diag['max_speed'][settling][-1]:.3g} m/s")
     vmax = float(diag["max_speed"][~settling].max())
     flat = float(np.std(top))
-    print(f"top row: {top.size} columns, mean height {top.mean():.5f} m, std {flat:.3g} m = {flat / dx:.3g} dx")
+    print(f"top layer: {top.size} columns, mean height {top.mean():.5f} m, std {flat:.3g} m = {flat / dx:.3g} dx")
     print()
     ok = vc.check("max |p - exact| / (rho g H)", max_err, 0.01)
     ok &= vc.check("max speed over the run (t >= 0) [m/s]", vmax, 1e-3 * np.sqrt(G * H), strict=True)
@@ -76,9 +83,9 @@ def main():
     a1.plot(p[~sel], y[~sel], ".", ms=2, color="0.7", label="sim (not compared)")
     a1.plot(p[sel], y[sel], ".", ms=2, color="C0", label="sim (compared)")
     yy = np.linspace(0, H, 50)
-    a1.plot(RHO * G * (H - yy), yy, "-", color="C3", label=r"exact $\rho g (H-y)$")
+    a1.plot(RHO * G * (H - yy), yy, "-", color="C3", label=r"exact $\rho g (H-z)$")
     a1.set_xlabel("p [Pa]")
-    a1.set_ylabel("y [m]")
+    a1.set_ylabel("height [m]")
     a1.set_title(f"t = {snap['time']:.3g} s: max err {100 * max_err:.2f} %")
     a1.legend()
     a1.grid(alpha=0.3)

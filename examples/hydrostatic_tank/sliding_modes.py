@@ -12,6 +12,7 @@ mode that grows at sqrt(-lambda) per second. It is evaluated twice: on the rows 
 p = rho g (depth + c/2), c the row spacing.
 Usage: sliding_modes.py DIR [--rows 10]
        sliding_modes.py --scan    (ideal-lattice stability for both kernels, both lattices, h = 1.3 ... 3 dx)
+       sliding_modes.py --scan3d  (the same in 3D: layers of the cubic and the face-centred cubic lattice)
 """
 import argparse
 import os
@@ -101,14 +102,100 @@ def scan(n_rows):
         print(f"{hf:5.2f}  " + "  ".join(f"{v:+12.3f}" for v in vals))
 
 
+def stiffness3d(kernel, lattice, s, h, Y, P, n_layers, eps=1e-7):
+    """K[m, n] = -d a_x(layer m) / d shift_x(layer n) in 3D: horizontal layers at heights Y (top
+    first) with pressures P, in-plane grid step s, every point (Square) or those with i + j + layer
+    even (face-centred cubic in its cube axes). The 3D Wendland kernels' dW/dr is the 2D one times
+    sigma_3D / sigma_2D."""
+    norm = {"Wendland C2": (21.0 / 16.0) / (7.0 / 4.0), "Wendland C4": (495.0 / 256.0) / (9.0 / 4.0)}[kernel] / h
+    m_in = int(np.ceil(2 * h / s)) + 2
+    i, j = np.meshgrid(np.arange(-m_in, m_in + 1), np.arange(-m_in, m_in + 1), indexing="ij")
+    c = -np.mean(np.diff(Y))
+    vol = (2.0 if lattice == "fcc" else 1.0) * s * s * c
+
+    def ax(m, shift):
+        total = 0.0
+        for k in range(len(Y)):
+            keep = np.ones(i.shape, bool) if lattice == "square" else (i + j + k - m) % 2 == 0
+            px, py = i[keep] * s, j[keep] * s
+            rx = shift[m] - shift[k] - px
+            r = np.sqrt(rx * rx + py * py + (Y[k] - Y[m]) ** 2)
+            r[r < 1e-9 * s] = np.inf
+            g = np.where(r < 2 * h, norm * dwdr(kernel, r, h) * rx / r, 0.0)
+            total += -(vol / RHO) * np.sum((P[m] + P[k]) * g)
+        return total
+
+    K = np.zeros((n_layers, n_layers))
+    for n in range(n_layers):
+        d = np.zeros(len(Y))
+        d[n] = eps
+        for m in range(n_layers):
+            K[m, n] = -(ax(m, d) - ax(m, -d)) / (2 * eps)
+    return K
+
+
+def ideal3d(kernel, lattice, s, h, n_layers):
+    """Layers of the ideal 3D lattice (spacing s) under p = rho g (depth + s/2)."""
+    k = np.arange(int(np.ceil(2 * h / s)) + n_layers + 4)
+    return stiffness3d(kernel, lattice, s, h, -k * s, RHO * G * (k + 0.5) * s, n_layers)
+
+
+def scan3d(n_layers):
+    dx = 0.02
+    s = dx / 2.0 ** (1.0 / 3.0)
+    print("3D: lowest sliding eigenvalue [1/s^2] of the top layers on the ideal lattice (negative: they slide)")
+    print("h/dx    " + "  ".join(f"{k[-2:]} {l:9s}" for k in ("Wendland C2", "Wendland C4") for l in ("cubic", "fcc")))
+    for hf in (1.3, 1.5, 1.75, 2.0, 2.5):
+        vals = [np.linalg.eigvals(ideal3d(k, l, dx if l == "square" else s, hf * dx, n_layers)).real.min()
+                for k in ("Wendland C2", "Wendland C4") for l in ("square", "fcc")]
+        print(f"{hf:5.2f}  " + "  ".join(f"{v:+12.3f}" for v in vals))
+
+
+def layers_from_snapshot(y, p, mid, c, n):
+    """Mean height and pressure of the top n particle layers (rows) of the middle of the tank:
+    layer by layer downwards, the particles within c/3 of the layer's top."""
+    Y, P = [], []
+    level = y[mid].max()
+    for _ in range(n):
+        row = mid & (np.abs(y - level) < c / 3)
+        if not row.any():
+            raise SystemExit(f"no particle layer near height {level:.4f}: the lattice is not in layers")
+        Y.append(y[row].mean())
+        P.append(p[row].mean())
+        below = mid & (y < Y[-1] - c / 2)
+        level = y[below].max() if below.any() else level - c
+    return np.array(Y), np.array(P)
+
+
+def snapshot3d(args, kernel, dx, h, snap, y, p, mid):
+    """The 3D tank: its top layers' heights and pressures in the row model (stiffness3d)."""
+    fcc = vc.read_param(args.dir, "Lattice", within="Geometry", default="Square") == "Face Centred Cubic"
+    s = dx
+    if fcc:  # core/Lattice.cpp fits the step to the first fluid box (here: its height)
+        H = float(vc.read_param(args.dir, "Upper Corner", within="Water")[-1] - vc.read_param(args.dir, "Lower Corner", within="Water")[-1])
+        s = H / max(1.0, np.round(H / (dx / 2.0 ** (1.0 / 3.0))))
+    lattice = "fcc" if fcc else "square"
+    Y, P = layers_from_snapshot(y, p, mid, s, int(np.ceil(2 * h / s)) + args.rows + 4)
+    print(f"snapshot t = {snap['time']:.4g} s; dx = {dx:g}, h = {h / dx:g} dx, {kernel}, {lattice} lattice "
+          f"(layers {s / dx:.4f} dx apart)")
+    print("top layer spacings / layer spacing: " + " ".join(f"{v:.3f}" for v in (-np.diff(Y[:args.rows + 1]) / s)[:8]))
+    print("top layer pressures / (rho g (depth + s/2)): " +
+          " ".join(f"{P[k] / (RHO * G * (Y[0] - Y[k] + s / 2)):.3f}" for k in range(6)))
+    report("snapshot layers", stiffness3d(kernel, lattice, s, h, Y, P, args.rows))
+    report("ideal lattice", ideal3d(kernel, lattice, s, h, args.rows))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("dir", nargs="?")
     ap.add_argument("--rows", type=int, default=10, help="rows from the top in the matrix")
     ap.add_argument("--scan", action="store_true", help="ideal lattices only, no run directory")
+    ap.add_argument("--scan3d", action="store_true", help="the same for the 3D lattices (cubic, face-centred cubic)")
     args = ap.parse_args()
     if args.scan:
         return scan(args.rows)
+    if args.scan3d:
+        return scan3d(args.rows)
     if args.dir is None:
         ap.error("a run directory (or --scan) is needed")
     kernel = vc.read_param(args.dir, "Type", within="Kernel", default="Wendland C2")
@@ -116,23 +203,18 @@ def main():
         raise SystemExit(f"{args.dir}: Kernel/Type = {kernel}; this diagnostic implements Wendland C2 and C4")
     dx = vc.read_param(args.dir, "Particle Spacing")
     h = vc.read_param(args.dir, "Smoothing Length Factor", within="Kernel", default=1.5) * dx
-    a, c = lattice_spacings(args.dir, dx)
     snap = vc.load_snapshot(vc.snapshot_paths(args.dir)[-1])
     fluid = snap["kind"] == 0
-    x, y, p = snap["position"][fluid, 0], snap["position"][fluid, 1], snap["pressure"][fluid]
-    mid = (x > x.min() + 0.25 * np.ptp(x)) & (x < x.max() - 0.25 * np.ptp(x))
+    pos, p = snap["position"][fluid], snap["pressure"][fluid]
+    x, y = pos[:, 0], pos[:, -1]
+    mid = np.ones(len(x), bool)
+    for d in range(pos.shape[1] - 1):  # the middle half of the tank on every horizontal axis
+        mid &= (pos[:, d] > pos[:, d].min() + 0.25 * np.ptp(pos[:, d])) & (pos[:, d] < pos[:, d].max() - 0.25 * np.ptp(pos[:, d]))
+    if pos.shape[1] == 3:
+        return snapshot3d(args, kernel, dx, h, snap, y, p, mid)
+    a, c = lattice_spacings(args.dir, dx)
     depth_rows = int(np.ceil(2 * h / c)) + args.rows + 4
-    Y, P = [], []
-    level = y[mid].max()
-    for _ in range(depth_rows):  # row by row downwards: particles within c/3 of the row's top
-        row = mid & (np.abs(y - level) < c / 3)
-        if not row.any():
-            raise SystemExit(f"no particle row near y = {level:.4f}: the lattice is not in rows")
-        Y.append(y[row].mean())
-        P.append(p[row].mean())
-        below = mid & (y < Y[-1] - c / 2)
-        level = y[below].max() if below.any() else level - c
-    Y, P = np.array(Y), np.array(P)
+    Y, P = layers_from_snapshot(y, p, mid, c, depth_rows)
     hexagonal = a != c
     offsets = (np.arange(depth_rows) % 2) * (a / 2 if hexagonal else 0.0)
     print(f"snapshot t = {snap['time']:.4g} s; dx = {dx:g}, h = {h / dx:g} dx, {kernel}, "

@@ -36,10 +36,18 @@
       <ParameterList name="Sphere">
         <Parameter name="Kind" type="string" value="Body"/>
         <Parameter name="Shape" type="string" value="Ellipsoid"/>
-        <Parameter name="Centre" type="Array(double)" value="{0.0, 0.0, 0.0127}"/>
+        <!-- The sphere starts D/4 above the water (its bottom at z = 6.35 mm, beyond the kernel's
+             reach from the surface at D/dx >= 10) and meets it at 1.6 m/s after 3.9 ms of free
+             fall (1.5606^2 + 2 g D/4 = 1.6^2): the force rises from zero as the water comes within
+             the kernel's reach, instead of an impulse at the first step (README). -->
+        <Parameter name="Centre" type="Array(double)" value="{0.0, 0.0, 0.01905}"/>
         <Parameter name="Semi-Axes" type="Array(double)" value="{0.0127, 0.0127, 0.0127}"/>
         <Parameter name="Density" type="double" value="1000.0"/>
-        <Parameter name="Initial Velocity" type="Array(double)" value="{0.0, 0.0, -1.6}"/>
+        <Parameter name="Initial Velocity" type="Array(double)" value="{0.0, 0.0, -1.5606}"/>
+        <!-- Shells at the spacing (core/Shape.hpp): the exact mass and a round bottom. The lattice
+             sphere meets the water with a flat bottom layer, an impulse of 12-23 g at the first
+             step (README). -->
+        <Parameter name="Layout" type="string" value="Conforming"/>
         <!-- The paper's body particles: a high viscosity, so the surface drags the water (no slip). -->
         <Parameter name="Viscosity Factor" type="double" value="100.0"/>
       </ParameterList>
@@ -49,8 +57,9 @@
     <Parameter name="Modules" type="string" value="Body Force, Viscosity, Free Surface, Pressure Projection, Walls, Shifting"/>
   </ParameterList>
   <ParameterList name="Time Stepping">
-    <!-- The impact and the deceleration peak; the paper's figures 17-19 go on to the seal (0.1 s). -->
-    <Parameter name="End Time" type="double" value="0.02"/>
+    <!-- The approach (3.9 ms), the impact and the deceleration peak; the paper's figures 17-19 go on
+         to the seal (0.1 s). -->
+    <Parameter name="End Time" type="double" value="0.024"/>
     <Parameter name="Mode" type="string" value="Adaptive"/>
     <Parameter name="CFL Factor" type="double" value="0.2"/>
     <Parameter name="Maximum Time Step" type="double" value="1.0e-4"/>
@@ -61,5 +70,12 @@
   <ParameterList name="Output">
     <Parameter name="Directory" type="string" value="output/sphere_entry"/>
     <Parameter name="Snapshot Interval" type="double" value="0.005"/>
+    <!-- cavity.csv every 5 steps over the tank's inside (core/Cavity.hpp); the surface is z = 0. -->
+    <ParameterList name="Cavity">
+      <Parameter name="Every Steps" type="int" value="5"/>
+      <Parameter name="Surface Level" type="double" value="0.0"/>
+      <Parameter name="Lower Corner" type="Array(double)" value="{-0.0508, -0.0508, -0.0762}"/>
+      <Parameter name="Upper Corner" type="Array(double)" value="{0.0508, 0.0508, 0.0508}"/>
+    </ParameterList>
   </ParameterList>
 </ParameterList>
