@@ -39,13 +39,16 @@ Lattice Lattice::hexagonal(double dx, double fitWidth, double fitHeight) {
   return l;
 }
 
-Lattice Lattice::faceCentredCubic(double dx, const std::array<double, 3>& fit) {
+Lattice Lattice::faceCentredCubic(double dx, const std::array<double, 3>& fit, const std::array<bool, 3>& even) {
   requirePositive(dx);
   Lattice l;
   l.type = LatticeType::FaceCentredCubic;
   l.dx = dx;
   const double s = dx / std::cbrt(2.0);
-  for (int d = 0; d < 3; ++d) l.step[d] = fit[d] > 0.0 ? fit[d] / std::max(1.0, std::round(fit[d] / s)) : s;
+  for (int d = 0; d < 3; ++d) {
+    const double n = even[d] ? 2.0 * std::max(1.0, std::round(fit[d] / (2.0 * s))) : std::max(1.0, std::round(fit[d] / s));
+    l.step[d] = fit[d] > 0.0 ? fit[d] / n : s;
+  }
   return l;
 }
 

@@ -42,8 +42,11 @@ struct Lattice {
   // throw in 3D.
   static Lattice hexagonal(double dx, double fitWidth = 0.0, double fitHeight = 0.0);
   // Fitted to a box of edges `fit` (an entry <= 0: that axis not fitted): step_d = fit_d / round(fit_d
-  // / s), so the box holds its volume to half a particle. 3D only: the generators throw in 2D.
-  static Lattice faceCentredCubic(double dx, const std::array<double, 3>& fit = {0.0, 0.0, 0.0});
+  // / s), so the box holds its volume to half a particle; an even number of steps on the axes marked
+  // `even` (a periodic axis: the pattern repeats after an even count). 3D only: the generators throw
+  // in 2D.
+  static Lattice faceCentredCubic(double dx, const std::array<double, 3>& fit = {0.0, 0.0, 0.0},
+                                  const std::array<bool, 3>& even = {false, false, false});
 
   // Whether only the grid points with an even index sum are lattice points.
   bool staggered() const { return type != LatticeType::Square; }

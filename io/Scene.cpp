@@ -168,7 +168,8 @@ RCP<const ParameterList> sceneValidParameters() {
             "(2D): the triangle lattice, rows ~0.93 dx and columns ~1.07 dx apart, odd rows offset by half "
             "a column, fitted by under 1 % to the first fluid box (whole rows, its exact area), volume "
             "= cell area each; Face Centred Cubic (3D): the close-packed lattice in its cube axes, layers "
-            "0.79 dx apart, fitted to the first fluid box, volume dx^3 each. On the staggered lattices "
+            "0.79 dx apart, fitted to the first fluid box (an even number of steps along a periodic axis, "
+            "which that box must span), volume dx^3 each. On the staggered lattices "
             "particles sit in the hollows of the layer below, which keeps layers at rest from sliding "
             "(examples/hydrostatic_tank)",
             oneOf(latticeNames()));
@@ -427,10 +428,33 @@ void validateScene(ParameterList& p, const std::string& source) {
       throw InputError(source + ": 'Geometry/Lattice' = " + lattice + " is implemented in " +
                        std::to_string(latticeDim) + "D only (Domain/Dimension is " + std::to_string(dim) +
                        "); use Square or " + (dim == 2 ? "Hexagonal" : "Face Centred Cubic"));
-    if (!p.sublist("Domain").get<std::string>("Periodic").empty())
-      throw InputError(source + ": 'Geometry/Lattice' = " + lattice +
-                       " with 'Domain/Periodic' axes is not supported (a period would need a whole number of "
-                       "lattice cells); use Square");
+    const std::string periodic = p.sublist("Domain").get<std::string>("Periodic");
+    if (!periodic.empty() && lattice == "Hexagonal")
+      throw InputError(source + ": 'Geometry/Lattice' = Hexagonal with 'Domain/Periodic' axes is not supported "
+                       "(a period would need a whole number of hexagonal columns and rows); use Square");
+    if (!periodic.empty()) {
+      // Face Centred Cubic: the lattice is fitted to the first fluid box, with an even number of
+      // steps along a periodic axis, so that box must span the period.
+      const auto& blocks = p.sublist("Geometry").sublist("Blocks");
+      const ParameterList* fluid = nullptr;
+      for (auto it = blocks.begin(); it != blocks.end() && !fluid; ++it) {
+        const auto& b = blocks.sublist(blocks.name(it));
+        if (b.get<std::string>("Kind") == "Fluid" && b.get<std::string>("Shape") == "Box") fluid = &b;
+      }
+      const auto& lo = p.sublist("Domain").get<Array<double>>("Lower Corner");
+      const auto& hi = p.sublist("Domain").get<Array<double>>("Upper Corner");
+      std::stringstream axes(periodic);
+      for (std::string a; axes >> a;) {
+        const int d = a[0] - 'x';
+        if (a.size() != 1 || d < 0 || d >= dim) continue;  // an unknown axis is refused where the domain is read
+        const bool spans = fluid && std::abs(fluid->get<Array<double>>("Lower Corner")[d] - lo[d]) < 1e-9 * (hi[d] - lo[d]) &&
+                           std::abs(fluid->get<Array<double>>("Upper Corner")[d] - hi[d]) < 1e-9 * (hi[d] - lo[d]);
+        if (!spans)
+          throw InputError(source + ": 'Geometry/Lattice' = Face Centred Cubic with 'Domain/Periodic' axis " + a +
+                           ": the first fluid box must span the domain along it (the lattice is fitted to that "
+                           "box with an even number of steps per period)");
+      }
+    }
   }
   // Extrapolated wall rows make the PPE matrix non-symmetric: CG breaks down on it.
   const auto& solver = p.sublist("Linear Solver");

@@ -45,7 +45,12 @@ Lattice sceneLattice(const ParameterList& scene) {
     for (int d = 0; d < lo.size() && d < 3; ++d) fit[d] = hi[d] - lo[d];
     break;
   }
-  return type == LatticeType::Hexagonal ? Lattice::hexagonal(dx, fit[0], fit[1]) : Lattice::faceCentredCubic(dx, fit);
+  if (type == LatticeType::Hexagonal) return Lattice::hexagonal(dx, fit[0], fit[1]);
+  std::array<bool, 3> periodic{};  // a periodic axis needs an even number of steps
+  std::stringstream axes(scene.sublist("Domain").get<std::string>("Periodic"));
+  for (std::string a; axes >> a;)
+    if (a.size() == 1 && a[0] >= 'x' && a[0] <= 'z') periodic[a[0] - 'x'] = true;
+  return Lattice::faceCentredCubic(dx, fit, periodic);
 }
 
 template <int Dim>

@@ -336,7 +336,11 @@ struct PressureSolver::Impl {
       R.update(1.0, *B, -1.0);
       R.norm2(rn());
       report.relativeResidual = bn[0] > 0.0 ? rn[0] / bn[0] : rn[0];
-      report.converged = belosResult == Belos::Converged && report.relativeResidual <= 10.0 * report.tolerance;
+      // The true residual decides: Belos may report a loss of accuracy (Unconverged) when its implicit
+      // residual stalls at round-off, e.g. a fluid at rest whose right-hand side is tiny, while the
+      // true one is far below the tolerance.
+      report.converged = report.relativeResidual <= report.tolerance ||
+                         (belosResult == Belos::Converged && report.relativeResidual <= 10.0 * report.tolerance);
       if (report.converged || belosResult != Belos::Converged) break;
     }
     report.tSolve = seconds(t0);

@@ -165,5 +165,11 @@ TEST(Geometry, FaceCentredCubicLatticeFillsTheBoxAndWallsContinueIt) {
   }
   lattice.forEachNeighbour<3>(R, [&](double r) { offsets.insert(std::lround(r / dx * 1e4)); });
   EXPECT_EQ(box, offsets);
+  // A periodic axis gets an even number of steps, so the pattern repeats across the period.
+  const Lattice periodic = Lattice::faceCentredCubic(dx, {hi[0], hi[1], hi[2]}, {true, true, false});
+  for (int d = 0; d < 2; ++d) {
+    const double n = hi[d] / periodic.step[d];
+    EXPECT_NEAR(n, 2.0 * std::round(n / 2.0), 1e-9) << "axis " << d;
+  }
   EXPECT_THROW(fillBox<2>({0, 0}, {1, 1}, Lattice::faceCentredCubic(dx)), std::invalid_argument);
 }

@@ -50,6 +50,17 @@ def lattice_spacings(out_dir, dx):
     return a, c
 
 
+def shift_derivative(ax, n_all, n, eps):
+    """K[m, n] = -d ax(m, shift) / d shift[n] for the top n of n_all rows (central differences)."""
+    K = np.zeros((n, n))
+    for k in range(n):
+        d = np.zeros(n_all)
+        d[k] = eps
+        for m in range(n):
+            K[m, k] = -(ax(m, d) - ax(m, -d)) / (2 * eps)
+    return K
+
+
 def stiffness(kernel, Y, P, offsets, a, vol, h, n_rows, eps=1e-7):
     """K[m, n] for rows at heights Y (top first) with pressures P, columns a apart, row m shifted
     by offsets[m] along x, particle volume vol."""
@@ -63,13 +74,7 @@ def stiffness(kernel, Y, P, offsets, a, vol, h, n_rows, eps=1e-7):
         g = np.where(r < 2 * h, dwdr(kernel, r, h) * rx / r, 0.0)
         return -(vol / RHO) * np.sum((P[m] + P)[:, None] * g)
 
-    K = np.zeros((n_rows, n_rows))
-    for n in range(n_rows):
-        d = np.zeros(len(Y))
-        d[n] = eps
-        for m in range(n_rows):
-            K[m, n] = -(ax(m, d) - ax(m, -d)) / (2 * eps)
-    return K
+    return shift_derivative(ax, len(Y), n_rows, eps)
 
 
 def report(name, K):
@@ -125,13 +130,7 @@ def stiffness3d(kernel, lattice, s, h, Y, P, n_layers, eps=1e-7):
             total += -(vol / RHO) * np.sum((P[m] + P[k]) * g)
         return total
 
-    K = np.zeros((n_layers, n_layers))
-    for n in range(n_layers):
-        d = np.zeros(len(Y))
-        d[n] = eps
-        for m in range(n_layers):
-            K[m, n] = -(ax(m, d) - ax(m, -d)) / (2 * eps)
-    return K
+    return shift_derivative(ax, len(Y), n_layers, eps)
 
 
 def ideal3d(kernel, lattice, s, h, n_layers):
