@@ -6,6 +6,7 @@
 #include "physics/FreeSurface.hpp"
 #include "physics/ModuleRegistry.hpp"
 #include "physics/Operators.hpp"
+#include "physics/Simulation.hpp"
 #include "solvers/PressureSolver.hpp"
 
 #include <Teuchos_Array.hpp>
@@ -435,12 +436,7 @@ void validateScene(ParameterList& p, const std::string& source) {
     if (!periodic.empty()) {
       // Face Centred Cubic: the lattice is fitted to the first fluid box, with an even number of
       // steps along a periodic axis, so that box must span the period.
-      const auto& blocks = p.sublist("Geometry").sublist("Blocks");
-      const ParameterList* fluid = nullptr;
-      for (auto it = blocks.begin(); it != blocks.end() && !fluid; ++it) {
-        const auto& b = blocks.sublist(blocks.name(it));
-        if (b.get<std::string>("Kind") == "Fluid" && b.get<std::string>("Shape") == "Box") fluid = &b;
-      }
+      const ParameterList* fluid = latticeFitBox(p);
       const auto& lo = p.sublist("Domain").get<Array<double>>("Lower Corner");
       const auto& hi = p.sublist("Domain").get<Array<double>>("Upper Corner");
       std::stringstream axes(periodic);

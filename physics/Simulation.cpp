@@ -29,27 +29,27 @@ bool isFluid(const ParticleSet<Dim>& ps, std::size_t a) {
 }
 }  // namespace
 
-Lattice sceneLattice(const ParameterList& scene) {
+const ParameterList* latticeFitBox(const ParameterList& scene) {
+  const auto& blocks = scene.sublist("Geometry").sublist("Blocks");
+  for (auto it = blocks.begin(); it != blocks.end(); ++it) {
+    const auto& b = blocks.sublist(blocks.name(it));
+    if (b.get<std::string>("Kind") == "Fluid" && b.get<std::string>("Shape") == "Box") return &b;
+  }
+  return nullptr;
+}
+
+Lattice sceneLattice(const ParameterList& scene, const std::array<bool, 3>& periodic) {
   const auto& geo = scene.sublist("Geometry");
   const double dx = geo.get<double>("Particle Spacing");
   const LatticeType type = latticeTypeFromName(geo.get<std::string>("Lattice"));
   if (type == LatticeType::Square) return Lattice::square(dx);
-  // Staggered lattices are fitted to the first fluid box.
-  std::array<double, 3> fit{};
-  const auto& blocks = geo.sublist("Blocks");
-  for (auto it = blocks.begin(); it != blocks.end(); ++it) {
-    const auto& b = blocks.sublist(blocks.name(it));
-    if (b.get<std::string>("Kind") != "Fluid" || b.get<std::string>("Shape") != "Box") continue;
-    const auto& lo = b.get<Array<double>>("Lower Corner");
-    const auto& hi = b.get<Array<double>>("Upper Corner");
+  std::array<double, 3> fit{};  // 0: not fitted
+  if (const ParameterList* box = latticeFitBox(scene)) {
+    const auto& lo = box->get<Array<double>>("Lower Corner");
+    const auto& hi = box->get<Array<double>>("Upper Corner");
     for (int d = 0; d < lo.size() && d < 3; ++d) fit[d] = hi[d] - lo[d];
-    break;
   }
   if (type == LatticeType::Hexagonal) return Lattice::hexagonal(dx, fit[0], fit[1]);
-  std::array<bool, 3> periodic{};  // a periodic axis needs an even number of steps
-  std::stringstream axes(scene.sublist("Domain").get<std::string>("Periodic"));
-  for (std::string a; axes >> a;)
-    if (a.size() == 1 && a[0] >= 'x' && a[0] <= 'z') periodic[a[0] - 'x'] = true;
   return Lattice::faceCentredCubic(dx, fit, periodic);
 }
 
@@ -187,7 +187,9 @@ Simulation<Dim>::Simulation(const ParameterList& scene) : scene_(scene) {
   const double h = k.get<double>("Smoothing Length Factor") * dx_;
   kernel_ = std::make_unique<Kernel<Dim>>(kernelTypeFromName(k.get<std::string>("Type")), h);
   search_ = std::make_unique<NeighbourSearch<Dim>>(domain_, kernel_->supportRadius());
-  const Lattice lattice = sceneLattice(scene);
+  std::array<bool, 3> periodic{};
+  std::copy(domain_.periodic.begin(), domain_.periodic.end(), periodic.begin());
+  const Lattice lattice = sceneLattice(scene, periodic);
   walls_ = sceneWalls<Dim>(scene);
   std::vector<BodySpec<Dim>> specs = bodySpecs<Dim>(scene);
   ps_ = buildSceneParticles<Dim>(scene, lattice, walls_, specs);

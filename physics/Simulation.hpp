@@ -95,8 +95,12 @@ class Simulation {
   std::string lastFallback_;
 };
 
-// The scene's lattice (Geometry/Lattice; a Hexagonal one fits its rows to the first fluid box).
-Lattice sceneLattice(const Teuchos::ParameterList& scene);
+// The block a staggered lattice (Hexagonal, Face Centred Cubic) is fitted to: the first Fluid block
+// of Shape Box, or null.
+const Teuchos::ParameterList* latticeFitBox(const Teuchos::ParameterList& scene);
+// The scene's lattice (Geometry/Lattice), staggered ones fitted to latticeFitBox, an even number of
+// steps along the periodic axes.
+Lattice sceneLattice(const Teuchos::ParameterList& scene, const std::array<bool, 3>& periodic);
 
 // Builds the particles of the scene's Geometry/Blocks on its lattice (exposed for tests and tools).
 template <int Dim>
