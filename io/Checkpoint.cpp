@@ -89,7 +89,7 @@ struct Writer {
 
 template <int Dim>
 void writeFile(const std::string& tmpPath, const std::string& path, const Simulation<Dim>& sim,
-               const std::string& sceneXml) {
+               const ParticleSet<Dim>& ps, const std::string& sceneXml) {
   // Contiguous, no fill-value pass: every element is written anyway.
   Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
   if (!dcpl.valid() || H5Pset_layout(dcpl.get(), H5D_CONTIGUOUS) < 0 ||
@@ -99,7 +99,6 @@ void writeFile(const std::string& tmpPath, const std::string& path, const Simula
   if (!file.valid()) fail("writeCheckpoint", path, "creating temporary file '" + tmpPath + "'");
 
   const Writer w{dcpl.get(), path};
-  const auto& ps = sim.particles();
   const hid_t root = file.get();
   {
     Handle type = stringType(std::char_traits<char>::length(kFormat));
@@ -204,12 +203,16 @@ void readDataset(hid_t group, const std::string& path, const char* name, hid_t m
 
 template <int Dim>
 void writeCheckpoint(const std::string& path, const Simulation<Dim>& sim, const Teuchos::ParameterList& scene) {
+  // Distributed: rank 0 writes every rank's particles in global-id order (collective).
+  const ParticleSet<Dim> all = sim.distributed() ? sim.gathered() : ParticleSet<Dim>();
+  if (!sim.ranks().root()) return;
+  const ParticleSet<Dim>& ps = sim.distributed() ? all : sim.particles();
   std::ostringstream xml;
   Teuchos::writeParameterListToXmlOStream(scene, xml);
   const QuietHdf5Errors quiet;
   const std::string tmpPath = path + ".tmp";
   try {
-    writeFile(tmpPath, path, sim, xml.str());
+    writeFile(tmpPath, path, sim, ps, xml.str());
   } catch (...) {
     std::error_code ignored;
     fs::remove(tmpPath, ignored);

@@ -31,6 +31,8 @@ namespace plunge {
 // Writes the checkpoint of `sim` (run from `scene`, recorded as /scene) as "<path>.tmp" and renames
 // it onto `path` once complete, so an existing checkpoint is replaced atomically: a run killed
 // mid-write leaves the previous one intact. Throws std::runtime_error naming the path on failure.
+// Collective in a distributed run: rank 0 writes all ranks' particles in global-id order, so the file
+// does not depend on the number of ranks.
 template <int Dim>
 void writeCheckpoint(const std::string& path, const Simulation<Dim>& sim,
                      const Teuchos::ParameterList& scene);

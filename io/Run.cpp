@@ -2,6 +2,7 @@
 
 #include "io/CavityLog.hpp"
 #include "io/Checkpoint.hpp"
+#include "io/ParameterTools.hpp"
 #include "io/Snapshot.hpp"
 #include "physics/Simulation.hpp"
 
@@ -53,10 +54,14 @@ struct OutputFields {
   }
 };
 
+// Collective in a distributed run: rank 0 writes all ranks' particles in global-id order.
 template <int Dim>
 void writeParticles(const fs::path& dir, const Simulation<Dim>& sim, const OutputFields& fields,
                     std::vector<XdmfEntry>& series) {
-  const auto& ps = sim.particles();
+  const std::string name = snapshotFileName(sim.stepCount());
+  if (!series.empty() && series.back().h5File == name) return;  // already written at this step
+  const ParticleSet<Dim> all = sim.distributed() ? sim.gathered() : ParticleSet<Dim>();
+  const auto& ps = sim.distributed() ? all : sim.particles();
   SnapshotFields f;
   f.dim = Dim;
   f.n = ps.size();
@@ -69,10 +74,9 @@ void writeParticles(const fs::path& dir, const Simulation<Dim>& sim, const Outpu
   f.id = fields.id ? ps.gid.data() : nullptr;
   f.time = sim.time();
   f.step = sim.stepCount();
-  const std::string name = snapshotFileName(sim.stepCount());
-  if (!series.empty() && series.back().h5File == name) return;  // already written at this step
-  writeSnapshot((dir / name).string(), f);
   series.push_back({name, sim.time()});
+  if (!sim.ranks().root()) return;
+  writeSnapshot((dir / name).string(), f);
   writeXdmfSeries((dir / "particles.xmf").string(), series, f);
 }
 
@@ -104,6 +108,7 @@ std::vector<XdmfEntry> existingSeries(const fs::path& dir, long long step) {
 // appends to it, first dropping the rows past the checkpoint's step (from a run killed after its
 // last checkpoint) and a cut-off last line, so every step appears once.
 std::ofstream openStepCsv(const fs::path& file, const std::string& header, bool restart, long long step) {
+  if (!Communicator().root()) return std::ofstream();  // rank 0 writes; writes to a closed stream do nothing
   if (restart && fs::exists(file)) {
     std::ifstream in(file);
     std::stringstream text;
@@ -262,15 +267,31 @@ int run(const SceneInput& scene, const RunOptions& options) {
   const auto& p = *scene.params;
   const auto& out = p.sublist("Output");
   const fs::path dir = options.outputDir.empty() ? fs::path(out.get<std::string>("Directory")) : fs::path(options.outputDir);
-  fs::create_directories(dir);
-  // The fully resolved scene, so the run can be repeated from its output alone.
-  Teuchos::writeParameterListToXmlFile(p, (dir / "scene.resolved.xml").string());
+  const Communicator ranks;
+  if (ranks.root()) {
+    fs::create_directories(dir);
+    // The fully resolved scene, so the run can be repeated from its output alone.
+    Teuchos::writeParameterListToXmlFile(p, (dir / "scene.resolved.xml").string());
+  }
+  ranks.barrier();
+  if (ranks.size() > 1 && !options.restartFile.empty())
+    throw InputError("--restart on " + std::to_string(ranks.size()) +
+                     " MPI ranks is not supported yet (issue 15): restart on one rank (the checkpoint does not "
+                     "depend on the ranks that wrote it)");
 
   Simulation<Dim> sim(p);
-  const auto& ps = sim.particles();
-  std::cout << "plunge: " << scene.path << " (" << Dim << "D), " << ps.size() << " particles: "
-            << ps.count(ParticleKind::Fluid) << " fluid, " << ps.count(ParticleKind::Wall) << " wall, "
-            << ps.count(ParticleKind::Body) << " body; " << omp_get_max_threads() << " threads\n";
+  const long long nParticles = sim.count();
+  const long long nFluid = sim.count(ParticleKind::Fluid), nWall = sim.count(ParticleKind::Wall),
+                  nBody = sim.count(ParticleKind::Body);
+  std::cout << "plunge: " << scene.path << " (" << Dim << "D), " << nParticles << " particles: " << nFluid
+            << " fluid, " << nWall << " wall, " << nBody << " body; " << omp_get_max_threads() << " threads"
+            << (ranks.size() > 1 ? " on each of " + std::to_string(ranks.size()) + " MPI ranks" : std::string()) << "\n";
+  if (ranks.size() > 1) {
+    const auto& ps = sim.particles();
+    const long long owned = static_cast<long long>(ps.nOwned), ghosts = static_cast<long long>(ps.size() - ps.nOwned);
+    std::cout << "decomposition: " << ranks.size() << " ranks own " << -ranks.max(-owned) << " to " << ranks.max(owned)
+              << " particles each and hold up to " << ranks.max(ghosts) << " ghosts\n";
+  }
   std::cout << "modules:";
   for (const auto& m : sim.composedModules()) std::cout << " [" << m << "]";
   std::cout << "\npressure solver: " << sim.solverDescription() << "\n";
@@ -292,6 +313,9 @@ int run(const SceneInput& scene, const RunOptions& options) {
     if (!restart) writeBodyRows(bodiesCsv, sim);  // step 0: the bodies as the scene places them
   }
   const CavityLog<Dim> cavity(p, sim);
+  if (ranks.size() > 1 && cavity.due(0))
+    throw InputError("Output/Cavity on several MPI ranks is not supported yet (issue 15): set Every Steps = 0 "
+                     "or run on one rank");
   std::ofstream cavityCsv;
   if (cavity.due(0)) {
     cavityCsv = openStepCsv(dir / "cavity.csv", CavityLog<Dim>::header(), restart, sim.stepCount());
@@ -334,7 +358,13 @@ int run(const SceneInput& scene, const RunOptions& options) {
   const auto wall0 = Clock::now();
   const StopOnSignal stop;
   try {
-    while (!sim.finished() && !stop.signal()) {
+    // On several ranks the ranks agree on a signal, so that all stop after the same step.
+    int signalled = 0;
+    auto stopped = [&] {
+      signalled = ranks.size() > 1 ? static_cast<int>(ranks.max(static_cast<long long>(stop.signal()))) : stop.signal();
+      return signalled != 0;
+    };
+    while (!sim.finished() && !stopped()) {
       const bool wasSettling = sim.settling();
       sim.step();
       const StepDiagnostics d = sim.diagnostics();
@@ -366,7 +396,7 @@ int run(const SceneInput& scene, const RunOptions& options) {
     }
     // Interrupted: the checkpoint holds the state (no off-schedule snapshot, so a resumed series
     // matches an uninterrupted one). Finished: the final state, so the run can be extended.
-    if (stop.signal() || checkpointEvery > 0) checkpoint();
+    if (signalled || checkpointEvery > 0) checkpoint();
   } catch (const std::exception& e) {
     progress.finish();
     csv.flush();
@@ -379,7 +409,7 @@ int run(const SceneInput& scene, const RunOptions& options) {
   }
   progress.update(sim.time(), sim.stepCount(), true);
   progress.finish();
-  const int stoppedBy = stop.signal();
+  const int stoppedBy = ranks.size() > 1 ? static_cast<int>(ranks.max(static_cast<long long>(stop.signal()))) : stop.signal();
   if (!stoppedBy) writeParticles(dir, sim, fields, series);  // always the final state
   const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
 
@@ -394,7 +424,7 @@ int run(const SceneInput& scene, const RunOptions& options) {
             << ": " << steps << " steps to t = " << sim.time() << " s in " << std::fixed
             << std::setprecision(2) << wall << " s wall (" << (wall > 0 ? steps / wall : 0.0) << " steps/s, "
             << std::scientific << std::setprecision(3)
-            << (wall > 0 ? double(steps) * ps.size() / wall / omp_get_max_threads() : 0.0)
+            << (wall > 0 ? double(steps) * nParticles / wall / omp_get_max_threads() / ranks.size() : 0.0)
             << " particle-steps/s per thread)\n" << std::defaultfloat;
   row("neighbour search", total.neighbours);
   row("predictor (forces)", total.predictor);
@@ -422,7 +452,20 @@ int run(const SceneInput& scene, const RunOptions& options) {
 
 int runScene(const SceneInput& scene, const RunOptions& options) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
-  return scene.dimension == 3 ? run<3>(scene, options) : run<2>(scene, options);
+  // Distributed runs: rank 0 reports (errors still come from the rank that has them, on stderr).
+  struct Null : std::streambuf {
+    int overflow(int c) override { return c; }
+  } null;
+  std::streambuf* const cout = std::cout.rdbuf();
+  if (!Communicator().root()) std::cout.rdbuf(&null);
+  try {
+    const int rc = scene.dimension == 3 ? run<3>(scene, options) : run<2>(scene, options);
+    std::cout.rdbuf(cout);
+    return rc;
+  } catch (...) {
+    std::cout.rdbuf(cout);
+    throw;
+  }
 }
 
 }  // namespace plunge

@@ -337,6 +337,13 @@ RCP<const ParameterList> sceneValidParameters() {
            "slowest wave of the scene damps it critically [s]",
            atLeast(1e-9));
 
+    ParameterList& par = s->sublist("Parallel", false,
+                                    "Distributed runs (mpirun -np N plunge run SCENE): each rank owns the particles of its "
+                                    "part of space (core/Partition.hpp); no effect on one rank");
+    par.set("Rebalance Imbalance", 1.1,
+            "Cut space anew when the largest rank's particle count exceeds the mean by this factor",
+            atLeast(1.0));
+
     ParameterList& out = s->sublist("Output", false, "What the run writes");
     out.set("Directory", "output", "Output folder (the command line's --output wins)");
     out.set("Snapshot Interval", 0.0, "Write a particle snapshot every this much simulated time [s] (0: none)",

@@ -27,5 +27,15 @@
       <Parameter name="relaxation: type" type="string" value="Symmetric Gauss-Seidel"/>
     </ParameterList>
     <Parameter name="aggregation: type" type="string" value="uncoupled"/>
+    <!-- Distributed runs (mpirun): the coarse levels are moved onto fewer ranks (Zoltan2 on the
+         particle positions plunge hands over), the coarsest onto one, where the direct solver
+         (KLU2, a serial solver) sees the whole coarse matrix: left distributed, it factors each
+         rank's block alone and the V-cycle is wrong (disc of test_distributed_poisson on 2 ranks:
+         114 CG iterations instead of 19; repartitioned: 20). No effect on one rank. -->
+    <Parameter name="repartition: enable" type="bool" value="true"/>
+    <Parameter name="repartition: partitioner" type="string" value="zoltan2"/>
+    <Parameter name="repartition: start level" type="int" value="1"/>
+    <Parameter name="repartition: min rows per proc" type="int" value="1000"/>
+    <Parameter name="repartition: max imbalance" type="double" value="1.2"/>
   </ParameterList>
 </ParameterList>

@@ -4,6 +4,7 @@
 // costs nothing (no viscous loop without "Viscosity", no correction pass without "Free Surface").
 #pragma once
 
+#include "core/Halo.hpp"
 #include "physics/FreeSurface.hpp"
 #include "physics/Neighbourhood.hpp"
 #include "physics/RigidBodies.hpp"
@@ -11,6 +12,7 @@
 
 #include <Teuchos_ParameterList.hpp>
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -70,8 +72,22 @@ struct StepContext {
   Vec<Dim> bodyAcceleration{};
   // The scene's wall boxes (read once by the Simulation).
   const std::vector<Wall<Dim>>* walls = nullptr;
+  // Distributed runs (core/Halo.hpp): the ghosts' exchange (null on one rank) and the ranks.
+  // `ordering` changes whenever the particles' indices may have changed (migration), so that a
+  // module keeping per-particle values between steps knows when to compute them anew.
+  const Halo<Dim>* halo = nullptr;
+  const Communicator* ranks = nullptr;
+  std::uint64_t ordering = 0;
 
   Neighbourhood<Dim> nb() const { return {ps, list, kernel, domain}; }
+  // Before a sweep that reads a neighbour's value of an array whose owned entries were written
+  // since the last exchange: the ghosts' entries from their owners (`width` values per particle).
+  template <class T>
+  void refreshGhosts(T* values, int width = 1) const {
+    if (halo) halo->refresh(values, width);
+  }
+  // A number that every rank must agree on (the largest speed for a shift length, ...).
+  double maxOverRanks(double x) const { return ranks ? ranks->max(x) : x; }
 };
 
 template <int Dim>

@@ -80,7 +80,7 @@ void assemblePressureMatrix(const Neighbourhood<Dim>& nb, const std::vector<Surf
                             const std::vector<double>* missing) {
   const auto& ps = nb.particles;
   const std::size_t n = nb.rows();
-  if (sys.rows() != n || surface.size() != n)
+  if (sys.rows() != n || surface.size() < n)
     throw std::logic_error("pressure system: graph or surface rows do not match the neighbour list");
   const double eta2 = std::pow(etaOverH * nb.kernel.h(), 2);
   const std::size_t* rowPtr = sys.rowPtr.data();
@@ -103,7 +103,7 @@ void assemblePressureMatrix(const Neighbourhood<Dim>& nb, const std::vector<Surf
                        laplacianWeight<Dim>(rab, r, g, eta2);
       // A Dirichlet neighbour has p_b = 0: its column entry is dropped (the term c_ab (p_a - 0)
       // stays on the diagonal), which keeps A symmetric for CG.
-      const bool pinned = static_cast<std::size_t>(b) < n && surface[b] == SurfaceRow::Dirichlet;
+      const bool pinned = static_cast<std::size_t>(b) < surface.size() && surface[b] == SurfaceRow::Dirichlet;
       if (extrapolated) {
         const double w = ps.kind(b) == static_cast<int>(ParticleKind::Fluid) ? nb.kernel.W(r) : 0.0;
         val[k++] = -w;

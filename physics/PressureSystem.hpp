@@ -49,7 +49,8 @@ void buildPressureGraph(const NeighbourList& list, PressureSystem& sys);
 // Corrected rows get the diagonal -(2/rho_a) K (K = fullSupportK, the missing neighbours at
 // p = 0); Augmented rows add -(2/rho_a) missing[a] to the assembled diagonal; Dirichlet rows
 // become identity rows and their columns are dropped from the other rows (p = 0 there), so A
-// stays symmetric. The graph must match `nb.list`.
+// stays symmetric. The graph must match `nb.list`. `surface` has the owned rows and, in a distributed
+// run, the ghosts' after them (Halo::refresh), so that a Dirichlet ghost's column is dropped too.
 template <int Dim>
 void assemblePressureMatrix(const Neighbourhood<Dim>& nb, const std::vector<SurfaceRow>& surface,
                             double fullSupportK, PressureSystem& sys,

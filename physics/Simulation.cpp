@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
@@ -209,9 +210,19 @@ Simulation<Dim>::Simulation(const ParameterList& scene) : scene_(scene) {
     throw std::invalid_argument(std::string("initial particles: ") + e.what() +
                                 " (enlarge Domain or move the block)");
   }
-  x0_ = VectorView<Dim>("x0", ps_.size());
-  v0_ = VectorView<Dim>("v0", ps_.size());
-  if (!bodies_.empty()) solidForce_ = VectorView<Dim>("force on solid particles", ps_.size());
+  if (distributed()) {
+    if (!bodies_.empty())
+      throw std::invalid_argument("Geometry/Blocks: rigid bodies on " + std::to_string(comm_.size()) +
+                                  " MPI ranks are not supported yet (issue 15); run this scene on one rank");
+    rebalanceAbove_ = scene.sublist("Parallel").get<double>("Rebalance Imbalance");
+    // Cells of kHaloReach supports: a particle and its neighbour move up to (kHaloReach - 1) / 2
+    // supports each within a step from where the halo was made (checked every step).
+    partition_ = std::make_unique<Partition<Dim>>(domain_, kHaloReach * kernel_->supportRadius(), comm_);
+    halo_ = std::make_unique<Halo<Dim>>(comm_);
+    partition_->balance(ps_);  // every rank holds the whole set: the same cuts everywhere
+    halo_->distribute(ps_, *partition_);
+    ++ordering_;
+  }
 
   // Compose the modules the scene names, in step order; only those are constructed.
   const ModuleSetup setup{scene, dx_, h, kernel_->type(), lattice, startTime_};
@@ -231,6 +242,40 @@ Simulation<Dim>::Simulation(const ParameterList& scene) : scene_(scene) {
 
 template <int Dim>
 Simulation<Dim>::~Simulation() = default;
+
+template <int Dim>
+double Simulation<Dim>::imbalance() const {
+  const double n = static_cast<double>(ps_.nOwned);
+  const double mean = comm_.sum(n) / comm_.size();
+  return mean > 0.0 ? comm_.max(n) / mean : 1.0;
+}
+
+template <int Dim>
+long long Simulation<Dim>::count(ParticleKind kind) const {
+  long long c = 0;
+  for (std::size_t a = 0; a < ps_.nOwned; ++a) c += ps_.kindOf(a) == kind;
+  return comm_.sum(c);
+}
+
+template <int Dim>
+long long Simulation<Dim>::count() const {
+  return comm_.sum(static_cast<long long>(ps_.nOwned));
+}
+
+template <int Dim>
+ParticleSet<Dim> Simulation<Dim>::gathered() const {
+  return gatherOwned(ps_, comm_);
+}
+
+template <int Dim>
+void Simulation<Dim>::exchange() {
+  halo_->update(ps_, *partition_);
+  if (imbalance() > rebalanceAbove_) {
+    partition_->balance(ps_);
+    halo_->update(ps_, *partition_);
+  }
+  ++ordering_;
+}
 
 template <int Dim>
 std::vector<std::string> Simulation<Dim>::composedModules() const {
@@ -256,7 +301,7 @@ double Simulation<Dim>::chooseTimeStep() const {
   const auto& ts = scene_.sublist("Time Stepping");
   double dt = ts.get<double>("Time Step");
   if (ts.get<std::string>("Mode") == "Adaptive") {
-    const double h = kernel_->h(), umax = ps_.fastest().second;
+    const double h = kernel_->h(), umax = comm_.max(ps_.fastest().second);
     dt = ts.get<double>("Maximum Time Step");
     if (umax > 0.0) dt = std::min(dt, ts.get<double>("CFL Factor") * h / umax);
     if (mu_ > 0.0) dt = std::min(dt, ts.get<double>("Viscous Factor") * h * h * rho0_ / mu_);
@@ -343,13 +388,50 @@ void Simulation<Dim>::settle(double dt, bool atRest) {
 
 template <int Dim>
 void Simulation<Dim>::step() {
+  if (!distributed()) {
+    stepOnRanks();
+    return;
+  }
+  // One rank's failure cannot be met by the others mid-step (they wait in a collective): it ends the job.
+  try {
+    stepOnRanks();
+  } catch (const std::exception& e) {
+    std::cerr << "plunge: rank " << comm_.rank() << " of " << comm_.size() << ": " << e.what() << std::endl;
+    MPI_Abort(comm_.comm(), 1);
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::stepOnRanks() {
+  auto tExchange = std::chrono::steady_clock::now();
+  if (distributed()) {
+    if (exchangeDue_) {
+      exchange();
+      xExchanged_ = VectorView<Dim>("x at the exchange", ps_.nOwned);
+      Kokkos::deep_copy(xExchanged_, Kokkos::subview(ps_.x, std::make_pair(std::size_t{0}, ps_.nOwned), Kokkos::ALL));
+      exchangeDue_ = false;
+    } else {  // the ghosts as their owners ended the last step
+      halo_->refreshPositions(ps_);
+      halo_->refreshState(ps_);
+    }
+  }
+  const double exchangeTime = since(tExchange);
   const std::size_t n = ps_.nOwned;
+  if (x0_.extent(0) != ps_.size()) {
+    x0_ = VectorView<Dim>("x0", ps_.size());
+    v0_ = VectorView<Dim>("v0", ps_.size());
+    if (!bodies_.empty()) solidForce_ = VectorView<Dim>("force on solid particles", ps_.size());
+  }
   Kokkos::deep_copy(x0_, ps_.x);
   Kokkos::deep_copy(v0_, ps_.v);
   const double dt = chooseTimeStep();
   const bool hasBodies = !bodies_.empty();
   StepContext<Dim> ctx{ps_, domain_, *kernel_, list_, x0_, v0_, dx_, rho0_, mu_, gravity_, time_, dt, step_,
                        StepTimings{}, 0, 0.0, std::string(), hasBodies ? &bodies_ : nullptr, solidForce_, Vec<Dim>{}, &walls_};
+  ctx.halo = halo_.get();
+  ctx.ranks = distributed() ? &comm_ : nullptr;
+  ctx.ordering = ordering_;
+  ctx.timings.neighbours += exchangeTime;
   const bool settlingStep = settling();  // bodies with Settling = Held wait at rest until t = 0
   if (hasBodies) Kokkos::deep_copy(solidForce_, 0.0);
   try {
@@ -363,6 +445,7 @@ void Simulation<Dim>::step() {
     ctx.timings.other += since(t0);
 
     t0 = std::chrono::steady_clock::now();
+    ctx.refreshGhosts(ps_.x.data(), Dim);  // r* of the ghosts
     search_->build(ps_, list_);
     ctx.timings.neighbours += since(t0);
 
@@ -382,10 +465,15 @@ void Simulation<Dim>::step() {
       if (isFluid(ps_, a))
         for (int d = 0; d < Dim; ++d) ps_.x(a, d) = x0_(a, d) + 0.5 * dt * (v0_(a, d) + ps_.v(a, d));
     wrapPeriodic();
+    if (distributed()) {  // the post-step modules (shifting) read the neighbours' r^{n+1} and u^{n+1}
+      ctx.refreshGhosts(ps_.x.data(), Dim);
+      ctx.refreshGhosts(ps_.v.data(), Dim);
+    }
     for (auto& m : modules_)
       if (m->stage() == Stage::PostStep) m->apply(ctx);
     wrapPeriodic();
     checkFinite();
+    if (distributed()) checkHaloReach();
     for (std::size_t a = 0; a < n; ++a)
       if (!domain_.contains(&ps_.x(a, 0))) search_->build(ps_, list_);  // throws, naming it
     if (bodyNoPenetration_) bodies_.keepFluidOutside(ps_);
@@ -408,6 +496,34 @@ void Simulation<Dim>::step() {
   lastIterations_ = ctx.ppeIterations;
   lastResidual_ = ctx.ppeResidual;
   lastFallback_ = ctx.ppeFallback;
+}
+
+// The halo holds the particles in the cells next to this rank's as they were at the last exchange;
+// a particle and its neighbour may each move (kHaloReach - 1) / 2 supports from there before a
+// neighbour could be missed. Past half of that (anywhere), the next step starts with an exchange;
+// a step moves a particle by CFL Factor h (0.1 supports at the default 0.2), so the limit is not
+// reached in between (checked).
+template <int Dim>
+void Simulation<Dim>::checkHaloReach() {
+  const double limit = 0.5 * (kHaloReach - 1.0) * kernel_->supportRadius();
+  double moved2 = 0.0;
+  std::size_t farthest = 0;
+  for (std::size_t a = 0; a < ps_.nOwned; ++a) {
+    const Vec<Dim> moved = domain_.separation(&ps_.x(a, 0), &xExchanged_(a, 0));
+    const double m2 = dot<Dim>(moved, moved);
+    if (m2 > moved2) {
+      moved2 = m2;
+      farthest = a;
+    }
+  }
+  if (moved2 > limit * limit) {
+    std::ostringstream msg;
+    msg << "particle " << farthest << " (global id " << ps_.gid(farthest) << ") moved " << std::sqrt(moved2)
+        << " m since the last exchange of ghosts, more than the halo allows (" << limit
+        << " m): lower Time Stepping/CFL Factor or the time step";
+    throw std::runtime_error(msg.str());
+  }
+  exchangeDue_ = comm_.max(std::sqrt(moved2)) > 0.5 * limit;
 }
 
 template <int Dim>
@@ -434,6 +550,19 @@ StepDiagnostics Simulation<Dim>::diagnostics() const {
   }
   d.bodyKE = bodies_.kineticEnergy();
   d.bodyPE = bodies_.potentialEnergy();
+  if (distributed()) {
+    double sums[3] = {d.fluidKE, d.fluidPE, d.volume};
+    comm_.sum(sums, 3);
+    d.fluidKE = sums[0];
+    d.fluidPE = sums[1];
+    d.volume = sums[2];
+    StepTimings& t = d.timings;
+    double maxima[8] = {d.maxSpeed, t.neighbours, t.predictor, t.assembly, t.matrix, t.precond, t.solve, t.other};
+    comm_.max(maxima, 8);
+    d.maxSpeed = maxima[0];
+    t = StepTimings{maxima[1], maxima[2], maxima[3], maxima[4], maxima[5], maxima[6], maxima[7]};
+    d.imbalance = imbalance();
+  }
   return d;
 }
 

@@ -8,13 +8,21 @@
 // with the rigid bodies moved alongside (physics/RigidBodies.hpp): R* before the neighbour
 // search, V* after the predictor, V^{n+1} and R^{n+1} from the fluid's force after the projection.
 //   shifting, wall checks                          PostStep modules
+//
+// On several MPI ranks (mpirun) each rank owns the particles of its part of space (core/Partition.hpp)
+// and holds ghosts around it (core/Halo.hpp): the step starts with migration and a new halo, and the
+// ghosts' positions, velocities and pressures are refreshed before the sweeps that read them. The
+// step's numbers (time step, diagnostics) are reduced over the ranks, so every rank takes the same
+// step; the pressure system is one distributed matrix.
 #pragma once
 
+#include "core/Halo.hpp"
 #include "core/NeighbourSearch.hpp"
 #include "physics/Module.hpp"
 
 #include <Teuchos_ParameterList.hpp>
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,7 +35,8 @@ struct StepDiagnostics {
   int ppeIterations = 0;
   double ppeResidual = 0, maxSpeed = 0, fluidKE = 0, fluidPE = 0, volume = 0;
   double bodyKE = 0, bodyPE = 0;  // all rigid bodies: translation + rotation, -M g . R
-  StepTimings timings;
+  StepTimings timings;  // each phase's largest time over the ranks
+  double imbalance = 1.0;  // largest owned particle count over the mean (distributed runs)
   std::string ppeFallback;  // non-empty: the PPE's first solver failed and the fallback solved it
 };
 
@@ -53,8 +62,19 @@ class Simulation {
   bool settling() const { return time_ < 0.0; }
   void setClock(double time, long long step) { time_ = time; step_ = step; }
 
+  // This rank's particles: owned [0, nOwned), then ghosts.
   ParticleSet<Dim>& particles() { return ps_; }
   const ParticleSet<Dim>& particles() const { return ps_; }
+  // Collective: every rank's owned particles in global-id order on rank 0 (empty elsewhere), what
+  // the output writes, so that a file does not depend on the number of ranks.
+  ParticleSet<Dim> gathered() const;
+  const Communicator& ranks() const { return comm_; }
+  bool distributed() const { return comm_.size() > 1; }
+  // The largest owned particle count over the mean (1: balanced).
+  double imbalance() const;
+  // Owned particles of a kind (or all) over the ranks.
+  long long count(ParticleKind kind) const;
+  long long count() const;
   const Domain<Dim>& domain() const { return domain_; }
   const RigidBodies<Dim>& bodies() const { return bodies_; }
   RigidBodies<Dim>& bodies() { return bodies_; }
@@ -71,6 +91,11 @@ class Simulation {
   void checkFinite() const;
   void settle(double dt, bool atRest);
   void checkBodies() const;
+  void stepOnRanks();  // step() on one or all ranks
+  void checkHaloReach();  // and whether the next step starts with an exchange
+  VectorView<Dim> xExchanged_;  // owned positions at the last exchange
+  bool exchangeDue_ = true;
+  static constexpr double kHaloReach = 1.5;  // partition cells in kernel supports
 
   const Teuchos::ParameterList scene_;
   ParticleSet<Dim> ps_;
@@ -80,6 +105,15 @@ class Simulation {
   NeighbourList list_;
   VectorView<Dim> x0_, v0_;
   double dx_, rho0_, mu_;
+  Communicator comm_;
+  std::unique_ptr<Partition<Dim>> partition_;  // distributed runs only
+  std::unique_ptr<Halo<Dim>> halo_;
+  double rebalanceAbove_ = 1.1;  // Parallel/Rebalance Imbalance
+  std::uint64_t ordering_ = 0;  // StepContext::ordering
+  // Migration and a new halo (and a new balance when it is lost): at the first step and whenever a
+  // particle has moved far enough since the last (checkHaloReach); in between the ghosts' values are
+  // refreshed, the particle order and so the PPE's maps stay, and the preconditioner is reused.
+  void exchange();
   Vec<Dim> gravity_{};
   double time_ = 0.0, startTime_, endTime_, lastDt_ = 0.0, settlingDamping_;
   long long step_ = 0, maxSteps_;

@@ -10,6 +10,8 @@
 #include <MueLu_CreateTpetraPreconditioner.hpp>
 #include <Teuchos_ParameterListExceptions.hpp>
 #include <Teuchos_StandardParameterEntryValidators.hpp>
+#include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_DefaultMpiComm.hpp>
 #include <Tpetra_Core.hpp>
 #include <Tpetra_CrsMatrix.hpp>
 
@@ -178,7 +180,9 @@ void checkLinearSolverNames(const ParameterList& ls, const std::string& source) 
 
 struct PressureSolver::Impl {
   ParameterList params;
-  RCP<const Teuchos::Comm<int>> comm = Tpetra::getDefaultComm();
+  RCP<const Teuchos::Comm<int>> comm;
+  const double* coordinates = nullptr;  // setCoordinates
+  int coordinateDim = 0;
   // The maps are built for one set of global ids (rows: owned, columns: owned then ghosts) and
   // kept while it is unchanged (particles added, removed or reordered build new ones).
   std::vector<GO> mapGids;
@@ -205,10 +209,18 @@ struct PressureSolver::Impl {
     return "Belos " + params.get<std::string>("Solver Type") + " + " + prec;
   }
 
+  // Whether `local` holds on every rank: the decisions that lead to collective calls (new maps, a new
+  // matrix or new values) are taken alike by all.
+  bool everywhere(bool local) const {
+    int mine = local ? 1 : 0, all = 0;
+    Teuchos::reduceAll<int, int>(*comm, Teuchos::REDUCE_MIN, mine, Teuchos::outArg(all));
+    return all == 1;
+  }
+
   // True when the maps were rebuilt.
   bool updateMaps(const GlobalIdView& gid, std::size_t nRows, std::size_t nCols) {
-    if (!rowMap.is_null() && rowMap->getNodeNumElements() == nRows && mapGids.size() == nCols &&
-        std::memcmp(mapGids.data(), gid.data(), nCols * sizeof(GO)) == 0)
+    if (everywhere(!rowMap.is_null() && rowMap->getNodeNumElements() == nRows && mapGids.size() == nCols &&
+                   std::memcmp(mapGids.data(), gid.data(), nCols * sizeof(GO)) == 0))
       return false;
     mapGids.assign(gid.data(), gid.data() + nCols);
     const GO invalid = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
@@ -267,6 +279,20 @@ struct PressureSolver::Impl {
       if (muelu.is_null()) {
         ParameterList copy = pp;
         if (!copy.isParameter("verbosity")) copy.set("verbosity", "none");  // MueLu prints a lot
+        if (coordinates) {
+          using Coordinates = Tpetra::MultiVector<double, LO, GO, NO>;
+          RCP<Coordinates> xyz = rcp(new Coordinates(A->getRowMap(), coordinateDim));
+          for (int d = 0; d < coordinateDim; ++d) {
+            auto column = xyz->getDataNonConst(d);
+            for (LO i = 0; i < static_cast<LO>(column.size()); ++i) column[i] = coordinates[i * coordinateDim + d];
+          }
+          copy.sublist("user data").set("Coordinates", xyz);
+        } else if (copy.isType<bool>("repartition: enable") && copy.get<bool>("repartition: enable")) {
+          // Repartitioning needs the coordinates; on one rank it has nothing to do anyway.
+          if (comm->getSize() > 1)
+            throw std::logic_error("PressureSolver: MueLu repartitioning on several ranks needs setCoordinates()");
+          copy.set("repartition: enable", false);
+        }
         RCP<OP> Aop = A;
         muelu = MueLu::CreateTpetraPreconditioner<SC, LO, GO, NO>(Aop, copy);
       } else {
@@ -285,7 +311,7 @@ struct PressureSolver::Impl {
     const std::size_t n = sys.rows();
     auto t0 = std::chrono::steady_clock::now();
     const bool newMaps = updateMaps(gid, n, gid.extent(0));
-    report.graphReused = !newMaps && graphId == sys.graphId;
+    report.graphReused = !newMaps && everywhere(graphId == sys.graphId);
     if (report.graphReused && !A.is_null())
       refillValues(sys);
     else
@@ -351,15 +377,43 @@ struct PressureSolver::Impl {
   }
 };
 
-PressureSolver::PressureSolver(const ParameterList& params) : impl_(new Impl) {
+namespace {
+// On several ranks MueLu hands its coarsest matrix, distributed as it is, to the coarse solver; a
+// serial direct solver (KLU2, MueLu's default here) then factors each rank's block alone and the
+// V-cycle is no longer the right preconditioner. It is fine once the coarse levels are repartitioned
+// onto one rank, or with a coarse solver that runs distributed (Ifpack2's).
+void checkMueLuOnRanks(const ParameterList& ls, int ranks) {
+  if (ranks == 1 || ls.get<std::string>("Preconditioner Package") != "MueLu") return;
+  const ParameterList& pp = ls.sublist("Preconditioner Parameters");
+  const bool repartition = pp.isType<bool>("repartition: enable") && pp.get<bool>("repartition: enable");
+  const std::string coarse = pp.isType<std::string>("coarse: type") ? pp.get<std::string>("coarse: type") : "KLU2";
+  const std::vector<std::string> distributed = {"RELAXATION", "CHEBYSHEV", "ILUT", "RILUK", "SCHWARZ", "BLOCK RELAXATION"};
+  if (repartition || std::find(distributed.begin(), distributed.end(), coarse) != distributed.end()) return;
+  throw InputError("'Linear Solver/Preconditioner Parameters': on " + std::to_string(ranks) +
+                   " ranks MueLu's coarse solver '" + coarse +
+                   "' is serial and would factor each rank's block of the coarse matrix alone. Set 'repartition: enable' = "
+                   "true (the coarse levels onto one rank, as parameter-lists/cg-muelu.xml does) or a 'coarse: type' "
+                   "that runs distributed: " + joined(distributed));
+}
+}  // namespace
+
+PressureSolver::PressureSolver(const ParameterList& params, const Communicator& ranks) : impl_(new Impl) {
+  checkMueLuOnRanks(params, ranks.size());
   impl_->params = params;
+  impl_->comm = rcp(new Teuchos::MpiComm<int>(Teuchos::opaqueWrapper(ranks.comm())));
   RCP<ParameterList> sp = rcp(new ParameterList(params.sublist("Solver Parameters")));
   impl_->belos = impl_->factory->create(params.get<std::string>("Solver Type"), sp);
   if (params.get<std::string>("On Failure") == "Fallback")
-    impl_->fallback = std::make_unique<PressureSolver>(fallbackParameters(params, "Linear Solver"));
+    impl_->fallback = std::make_unique<PressureSolver>(fallbackParameters(params, "Linear Solver"), ranks);
 }
 
 PressureSolver::~PressureSolver() = default;
+
+void PressureSolver::setCoordinates(const double* x, int dim) {
+  impl_->coordinates = x;
+  impl_->coordinateDim = dim;
+  if (impl_->fallback) impl_->fallback->setCoordinates(x, dim);
+}
 
 std::string PressureSolver::description() const {
   return impl_->fallback ? impl_->name() + " (fallback: " + impl_->fallback->description() + ")" : impl_->name();

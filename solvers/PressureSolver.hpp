@@ -10,6 +10,7 @@
 // graph changes.
 #pragma once
 
+#include "core/Communicator.hpp"
 #include "core/Types.hpp"
 #include "physics/PressureSystem.hpp"
 
@@ -47,14 +48,16 @@ Teuchos::ParameterList fallbackParameters(const Teuchos::ParameterList& linearSo
 
 class PressureSolver {
  public:
-  // `params`: a validated "Linear Solver" sublist.
-  explicit PressureSolver(const Teuchos::ParameterList& params);
+  // `params`: a validated "Linear Solver" sublist. The matrix is distributed over `ranks`: each
+  // rank's rows are its owned particles.
+  explicit PressureSolver(const Teuchos::ParameterList& params, const Communicator& ranks = Communicator());
   ~PressureSolver();
   PressureSolver(const PressureSolver&) = delete;
   PressureSolver& operator=(const PressureSolver&) = delete;
 
   // Solves sys for p (in: initial guess, out: solution) of the first sys.rows() entries of the
   // particle set whose global ids are `gid` (owned first, then ghosts referenced by sys.cols).
+  // Collective over the ranks; the ghosts' entries of p are left as they are (Halo::refresh).
   // A solve that does not converge or breaks down throws std::runtime_error with the iterations
   // and residual, unless "On Failure" is "Warn" (a warning, the report returned) or "Fallback"
   // (the step solved again by the Fallback solver from the same initial guess; report.fallback
@@ -65,6 +68,11 @@ class PressureSolver {
   SolveReport solve(const PressureSystem& sys, const GlobalIdView& gid, ScalarView p, long long solveIndex = 0);
 
   std::string description() const;
+
+  // The owned rows' positions (dim per row, row-major; kept by the caller until the next solve) for
+  // MueLu: its repartitioning of the coarse levels (Zoltan2 on coordinates) needs them. Read when a
+  // hierarchy is created, i.e. on new maps.
+  void setCoordinates(const double* x, int dim);
 
  private:
   struct Impl;

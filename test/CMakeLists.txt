@@ -271,3 +271,41 @@ set(dir ${CMAKE_CURRENT_BINARY_DIR}/verify-dam_break-slab3d)
 add_test(NAME verify:dam_break-slab3d
   COMMAND sh -c "$<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/dam_break/slab3d.xml --output ${dir}/3d > ${dir}-3d.log && $<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/dam_break/scene.xml --output ${dir}/2d --set 'Geometry/Particle Spacing=0.0073' > ${dir}-2d.log && $<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/dam_break/scene.xml --output ${dir}/2d-half --set 'Geometry/Particle Spacing=0.00365' > ${dir}-2d-half.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/dam_break/compare_slab3d.py ${dir}/3d ${dir}/2d ${dir}/2d-half --plot ${dir}.png")
 set_tests_properties(verify:dam_break-slab3d PROPERTIES LABELS verification TIMEOUT 900)
+
+# Distributed runs (core/Partition, core/Halo): the same test programs on 1, 2 and 3 ranks
+# (oversubscribed on a 2-core machine). mpirun's exit status is the worst rank's.
+find_program(PLUNGE_MPIRUN NAMES mpirun REQUIRED)
+set(PLUNGE_MPIRUN_FLAGS --oversubscribe --allow-run-as-root)
+function(plunge_mpi_test name label)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE plunge_test_main ${T_LIBS})
+  target_compile_definitions(${name} PRIVATE PLUNGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  foreach(np 1 2 3)
+    add_test(NAME "mpi:${name}:${np}" COMMAND ${PLUNGE_MPIRUN} ${PLUNGE_MPIRUN_FLAGS} -np ${np} $<TARGET_FILE:${name}>)
+    set_tests_properties("mpi:${name}:${np}" PROPERTIES LABELS ${label} PROCESSORS ${np} TIMEOUT 300)
+  endforeach()
+endfunction()
+plunge_mpi_test(test_decomposition unit SOURCES DecompositionTest.cpp)
+plunge_mpi_test(test_distributed_poisson verification SOURCES DistributedPoissonTest.cpp LIBS plunge_solvers plunge_io)
+# The same scene on 1, 2 and 3 ranks agrees to the pressure solver's tolerance (scripts/rank_agreement.py):
+# the dam break and the elliptical drop over 100 steps, the periodic Taylor-Green vortex over 20 (it
+# amplifies any perturbation of 1e-9 to 1e-5 within ten steps from step 30, on one rank too: a
+# changed solver tolerance does the same), the 3D dam break over 10 steps at a coarse spacing.
+function(plunge_rank_agreement name scene steps)
+  add_test(NAME "mpi:agreement:${name}"
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/rank_agreement.py ${PROJECT_SOURCE_DIR}/examples/${scene}
+            ${CMAKE_CURRENT_BINARY_DIR}/agreement-${name} --steps ${steps} --plunge $<TARGET_FILE:plunge> ${ARGN})
+  set_tests_properties("mpi:agreement:${name}" PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 600)
+endfunction()
+plunge_rank_agreement(dam_break dam_break/scene.xml 100)
+plunge_rank_agreement(elliptical_drop elliptical_drop/scene.xml 100)
+plunge_rank_agreement(taylor_green-periodic taylor_green/scene.xml 20)
+plunge_rank_agreement(dam_break-box3d dam_break/box3d.xml 10 --set "Geometry/Particle Spacing=0.0146")
+# What does not run distributed yet is refused on several ranks, naming it.
+add_test(NAME mpi:bodies-refused-on-ranks
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh ${PLUNGE_MPIRUN} ${PLUNGE_MPIRUN_FLAGS} -np 2 $<TARGET_FILE:plunge> run
+          ${PROJECT_SOURCE_DIR}/examples/floating_cylinder/scene.xml --output ${CMAKE_CURRENT_BINARY_DIR}/bodies-on-ranks
+          --set "Time Stepping/Maximum Steps=1")
+set_tests_properties(mpi:bodies-refused-on-ranks PROPERTIES LABELS params
+  PASS_REGULAR_EXPRESSION "rigid bodies on 2 MPI ranks are not supported yet.*exit status [1-9]")

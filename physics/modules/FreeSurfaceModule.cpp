@@ -73,7 +73,10 @@ void FreeSurfaceModule<Dim>::classifyRows(const StepContext<Dim>& ctx, std::vect
   // Solids above the water (walls, bodies leaving it): the fluid side of their support is air. The
   // missing fluid neighbours are taken at p = 0, as for fluid particles, so their pressure there is
   // ambient.
-  if (wallSideW_.size() != ctx.ps.nOwned) computeWallFluidSide(ctx);
+  if (wallSideW_.size() != ctx.ps.nOwned || wallSideOrdering_ != ctx.ordering) {
+    computeWallFluidSide(ctx);
+    wallSideOrdering_ = ctx.ordering;
+  }
   const auto& ps = ctx.ps;
   const auto nb = ctx.nb();
   const double eta2 = std::pow(etaOverH_ * ctx.kernel.h(), 2);

@@ -64,6 +64,7 @@ class FreeSurfaceModule : public Module<Dim> {
   bool wallCorrection_;
   double etaOverH_;
   std::vector<double> wallSideW_, wallSideF_;
+  std::uint64_t wallSideOrdering_ = 0;  // StepContext::ordering the sums were computed for
   bool passiveBodies_;  // body particles are classified like fluid (Rigid Bodies/Pressure Coupling)
 };
 

@@ -50,16 +50,18 @@ std::string PressureProjection<Dim>::solverDescription() const {
 template <int Dim>
 void PressureProjection<Dim>::apply(StepContext<Dim>& ctx) {
   auto t0 = std::chrono::steady_clock::now();
+  ctx.refreshGhosts(ctx.ps.v.data(), Dim);  // u* of the ghosts (the predictor wrote the owned ones)
   rightHandSide(ctx);
   const double K = classifyRows(ctx);
   if (densityRelaxation_ > 0.0) relaxDensity(ctx);
   buildPressureGraph(ctx.list, system_);
   assemblePressureMatrix<Dim>(ctx.nb(), rows_, K, system_, etaOverH_, &missing_);
   setPressureRhs(div_, ctx.dt, rows_, system_);
-  for (std::size_t a = 0; a < rows_.size(); ++a)
+  for (std::size_t a = 0; a < ctx.ps.nOwned; ++a)
     if (rows_[a] == SurfaceRow::Extrapolated) system_.rhs(a) = wallRhs_[a];
   ctx.timings.assembly += since(t0);
 
+  solver_.setCoordinates(ctx.ps.x.data(), Dim);  // MueLu's repartitioning of the coarse levels
   const SolveReport report = solver_.solve(system_, ctx.ps.gid, ctx.ps.p, ctx.step);
   ctx.timings.matrix += report.tMatrix;
   ctx.timings.precond += report.tPrecond;
@@ -133,7 +135,10 @@ void PressureProjection<Dim>::rightHandSide(StepContext<Dim>& ctx) {
     renormalisation<Dim>(nb, L_);
   }
   if (div_.extent(0) != n) div_ = ScalarView("div u*", n);
-  if (extrapolateWalls_) extrapolatedWalls(ctx);
+  if (extrapolateWalls_) {
+    extrapolatedWalls(ctx);
+    ctx.refreshGhosts(ps.v.data(), Dim);  // the solids' divergence velocity
+  }
   // Laplacian solid rows (walls and bodies): the one-sided support of the outer layers makes the
   // renormalised divergence meaningless there, so solids take the plain form with their own
   // (zero or rigid) velocity (or none: no divergence inside a solid). Each row is computed once,
@@ -179,13 +184,19 @@ double PressureProjection<Dim>::classifyRows(const StepContext<Dim>& ctx) {
       if (solidInPpe(ps.kindOf(a), passiveBodies_))
         rows_[a] = wallWet_[a] ? SurfaceRow::Extrapolated : SurfaceRow::Dirichlet;
   // Without a free surface (closed or periodic boxes) the PPE fixes p only up to a constant:
-  // pin the first fluid particle to p = 0.
-  if (!freeSurface_)
+  // pin the fluid particle of the smallest global id (over all ranks) to p = 0.
+  if (!freeSurface_) {
+    double first = 1e300;
     for (std::size_t a = 0; a < n; ++a)
-      if (ps.kind(a) == static_cast<int>(ParticleKind::Fluid)) {
-        rows_[a] = SurfaceRow::Dirichlet;
-        break;
-      }
+      if (ps.kind(a) == static_cast<int>(ParticleKind::Fluid)) first = std::min(first, double(ps.gid(a)));
+    first = -ctx.maxOverRanks(-first);
+    for (std::size_t a = 0; a < n; ++a)
+      if (double(ps.gid(a)) == first) rows_[a] = SurfaceRow::Dirichlet;
+  }
+  // The ghosts' rows too: a Dirichlet ghost's column is dropped from the matrix (and relaxDensity
+  // reads the neighbours' rows).
+  rows_.resize(ps.size(), SurfaceRow::Interior);
+  ctx.refreshGhosts(rows_.data());
   return K;
 }
 
@@ -221,6 +232,7 @@ void PressureProjection<Dim>::correctVelocity(StepContext<Dim>& ctx) {
   // clipped; with Clamp Fluid Suction the fluid's own tension is clipped too (tensile instability).
   for (std::size_t a = 0; a < n; ++a)
     if ((clampWallSuction_ && solidInPpe(ps.kindOf(a), passiveBodies_)) || (clampFluidSuction_ && !ps.solid(a))) ps.p(a) = std::max(0.0, ps.p(a));
+  ctx.refreshGhosts(ps.p.data());  // the gradient reads the neighbours' pressure
   const bool dryAir = dryWallsAreAir_ && freeSurface_;
   gradient<Dim>(ctx.nb(), ps.p, bulkGradient_, surfaceGradient_, mask_, L_, gradP_, dryAir, passiveBodies_);
   // What the fluid receives from a body, the body receives back (Eq. 16 from the fluid side).

@@ -30,7 +30,7 @@ void Shifting<Dim>::apply(StepContext<Dim>& ctx) {
   auto& ps = ctx.ps;
   const auto nb = ctx.nb();
   const std::size_t n = ps.nOwned;
-  const double D = A_ * ctx.kernel.h() * ps.fastest().second * ctx.dt;
+  const double D = A_ * ctx.kernel.h() * ctx.maxOverRanks(ps.fastest().second) * ctx.dt;
   const double wdx = ctx.kernel.W(dx_);
   if (shift_.extent(0) != n) shift_ = VectorView<Dim>("shift", n);
   const double w0 = ctx.kernel.W(0.0);

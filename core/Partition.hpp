@@ -1,0 +1,52 @@
+// Which rank owns which part of space: the domain cut into cells at least one kernel support wide,
+// the cells ordered along a Morton (Z-order) space-filling curve, and the curve cut into one
+// contiguous range per rank holding equal numbers of particles. A particle belongs to the rank of
+// its cell; every particle within a support of it lies in its cell or the 3^Dim - 1 around it,
+// so a rank's ghosts are the other ranks' particles in the cells next to its own (core/Halo.hpp).
+// The cuts are found by bisection on the curve with one reduction per bisection step (a few tens
+// of small reductions, independent of the particle count), so no rank needs all positions.
+#pragma once
+
+#include "core/Communicator.hpp"
+#include "core/Domain.hpp"
+#include "core/Particles.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace plunge {
+
+template <int Dim>
+class Partition {
+ public:
+  // One rank owns everything until balance() is called.
+  Partition(const Domain<Dim>& domain, double support, const Communicator& comm);
+
+  // Collective: cuts the curve so that the owned particles of all ranks (their current positions)
+  // fall in equal shares, to within one cell's particles.
+  void balance(const ParticleSet<Dim>& ps);
+
+  // The rank owning position x (inside the domain).
+  int owner(const double* x) const;
+  // The ranks other than `self` owning a cell next to x's cell (periodic axes wrap), each once.
+  void neighbourRanks(const double* x, int self, std::vector<int>& ranks) const;
+
+  // The key of x's cell along the curve.
+  std::uint64_t key(const double* x) const;
+  const std::vector<std::uint64_t>& cuts() const { return cuts_; }  // rank r owns [cuts[r], cuts[r+1])
+  int cells(int d) const { return nCells_[d]; }
+
+ private:
+  int cellCoordinate(double x, int d) const;
+  std::uint64_t keyOfCell(const std::array<int, Dim>& c) const;
+  int ownerOfKey(std::uint64_t k) const;
+
+  Domain<Dim> domain_;
+  const Communicator& comm_;
+  std::array<int, Dim> nCells_{};
+  std::array<double, Dim> cellSize_{};
+  int bits_ = 1;  // per axis
+  std::vector<std::uint64_t> cuts_;
+};
+
+}  // namespace plunge

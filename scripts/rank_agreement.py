@@ -1,0 +1,71 @@
+#!/usr/bin/python3
+"""Runs one scene on 1, 2 and 3 MPI ranks and checks that the runs agree (issue 15).
+
+    rank_agreement.py SCENE OUT_DIR [--steps N] [--ranks 1 2 3] [--plunge BINARY] [--set PATH=VALUE]...
+
+Each run writes OUT_DIR/ranksK; the last snapshots are compared particle by particle (by global
+id) against the one-rank run. The runs differ only in the order of floating-point sums and in how
+the distributed preconditioner is applied, so they agree to about the pressure solver's tolerance
+(Linear Solver/Solver Parameters/Convergence Tolerance, read from the scene as run): the targets
+are |p - p1|max <= tol |p1|max, |u - u1|max <= tol |u1|max and |x - x1|max <= tol dx. Prints one
+PASS/FAIL line per rank count and quantity; exit status 1 on any failure (a run that fails too).
+"""
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import validation_common as vc  # noqa: E402
+
+
+def run(plunge, scene, out, ranks, steps, sets):
+    shutil.rmtree(out, ignore_errors=True)  # no snapshot of an earlier run is taken for this one's
+    cmd = ["mpirun", "--oversubscribe", "--allow-run-as-root", "--mca", "mpi_yield_when_idle", "1",
+           "-np", str(ranks), plunge, "run", scene, "--output", out, "--threads", "1",
+           "--set", f"Time Stepping/Maximum Steps={steps}", "--set", "Output/Snapshot Interval=0",
+           "--set", f"Output/Snapshot Every Steps={steps}"]
+    for s in sets:
+        cmd += ["--set", s]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0 or "run finished" not in r.stdout:
+        print(r.stdout[-3000:], r.stderr[-3000:])
+        raise SystemExit(f"FAIL  {ranks} ranks: the run failed (exit status {r.returncode})")
+    return vc.load_snapshot(vc.snapshot_paths(out)[-1])
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("scene")
+    ap.add_argument("out")
+    ap.add_argument("--steps", type=int, default=100)
+    ap.add_argument("--ranks", type=int, nargs="+", default=[1, 2, 3])
+    ap.add_argument("--plunge", default=os.path.join(vc.ROOT, "build", "plunge"))
+    ap.add_argument("--set", action="append", default=[])
+    a = ap.parse_args()
+    snaps = {k: run(a.plunge, a.scene, os.path.join(a.out, f"ranks{k}"), k, a.steps, a.set) for k in a.ranks}
+    ref_dir = os.path.join(a.out, f"ranks{a.ranks[0]}")
+    tol = vc.read_param(ref_dir, "Convergence Tolerance", within="Solver Parameters")
+    dx = vc.read_param(ref_dir, "Particle Spacing")
+    ref = snaps[a.ranks[0]]
+    ok = True
+    for k in a.ranks[1:]:
+        s = snaps[k]
+        if s["step"] != ref["step"] or not np.array_equal(s["id"], ref["id"]):
+            print(f"FAIL  {k} ranks: step {s['step']} / {len(s['id'])} particles against {ref['step']} / {len(ref['id'])}")
+            ok = False
+            continue
+        for name, key, scale in (("pressure", "pressure", np.abs(ref["pressure"]).max()),
+                                 ("velocity", "velocity", np.abs(ref["velocity"]).max()),
+                                 ("position", "position", dx)):
+            diff = np.abs(s[key] - ref[key]).max() / scale
+            ok &= vc.check(f"{os.path.basename(a.scene)} after {ref['step']} steps, {k} ranks against "
+                           f"{a.ranks[0]}: max {name} difference (relative)", diff, tol)
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
