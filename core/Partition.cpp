@@ -77,26 +77,33 @@ void Partition<Dim>::neighbourRanks(const double* x, int self, std::vector<int>&
 }
 
 template <int Dim>
-void Partition<Dim>::balance(const ParticleSet<Dim>& ps) {
+void Partition<Dim>::balance(const ParticleSet<Dim>& ps, double solidWeight) {
   const int nRanks = comm_.size();
   const std::uint64_t end = std::uint64_t{1} << (bits_ * Dim);
   if (nRanks == 1) {
     cuts_ = {0, end};
     return;
   }
-  std::vector<std::uint64_t> keys(ps.nOwned);
-  for (std::size_t i = 0; i < ps.nOwned; ++i) keys[i] = key(&ps.x(i, 0));
-  std::sort(keys.begin(), keys.end());
-  const long long total = comm_.sum(static_cast<long long>(keys.size()));
-  // Cut k (1 .. nRanks-1) is the smallest key with at least k/nRanks of the particles before it:
+  // The owned particles' keys in curve order and the work before each.
+  std::vector<std::pair<std::uint64_t, double>> keyed(ps.nOwned);
+  for (std::size_t i = 0; i < ps.nOwned; ++i) keyed[i] = {key(&ps.x(i, 0)), ps.solid(i) ? solidWeight : 1.0};
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::uint64_t> keys(keyed.size());
+  std::vector<double> workBefore(keyed.size() + 1, 0.0);
+  for (std::size_t i = 0; i < keyed.size(); ++i) {
+    keys[i] = keyed[i].first;
+    workBefore[i + 1] = workBefore[i] + keyed[i].second;
+  }
+  const double total = comm_.sum(workBefore.back());
+  // Cut k (1 .. nRanks-1) is the smallest key with at least k/nRanks of the work before it:
   // all cuts bisected together, [lo, hi) narrowing by half per reduction.
   std::vector<std::uint64_t> lo(nRanks - 1, 0), hi(nRanks - 1, end);
-  std::vector<long long> below(nRanks - 1);
+  std::vector<double> below(nRanks - 1);
   for (int iteration = 0; iteration < 64; ++iteration) {
     bool open = false;
     for (int k = 0; k < nRanks - 1; ++k) {
       const std::uint64_t mid = lo[k] + (hi[k] - lo[k]) / 2;
-      below[k] = std::lower_bound(keys.begin(), keys.end(), mid) - keys.begin();
+      below[k] = workBefore[std::lower_bound(keys.begin(), keys.end(), mid) - keys.begin()];
       open = open || hi[k] - lo[k] > 1;
     }
     if (!open) break;
@@ -104,7 +111,7 @@ void Partition<Dim>::balance(const ParticleSet<Dim>& ps) {
     for (int k = 0; k < nRanks - 1; ++k) {
       if (hi[k] - lo[k] <= 1) continue;
       const std::uint64_t mid = lo[k] + (hi[k] - lo[k]) / 2;
-      const long long target = total * (k + 1) / nRanks;
+      const double target = total * (k + 1) / nRanks;
       if (below[k] >= target) hi[k] = mid; else lo[k] = mid;
     }
   }

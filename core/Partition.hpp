@@ -23,8 +23,9 @@ class Partition {
   Partition(const Domain<Dim>& domain, double support, const Communicator& comm);
 
   // Collective: cuts the curve so that the owned particles of all ranks (their current positions)
-  // fall in equal shares, to within one cell's particles.
-  void balance(const ParticleSet<Dim>& ps);
+  // fall in equal shares of work, to within one cell's particles: a fluid particle counts 1, a
+  // solid one (wall, body) `solidWeight` (no predictor, correction or shifting of its own).
+  void balance(const ParticleSet<Dim>& ps, double solidWeight = 1.0);
 
   // The rank owning position x (inside the domain).
   int owner(const double* x) const;

@@ -239,13 +239,13 @@ void readCheckpoint(const std::string& path, Simulation<Dim>& sim) {
   const QuietHdf5Errors quiet;
   Handle file = openForReading(path);
   const CheckpointInfo info = readInfo(file.get(), path);
-  auto& ps = sim.particles();
+  const std::size_t have = static_cast<std::size_t>(sim.count());  // over the ranks
   if (info.dimension != Dim)
     throw std::runtime_error("readCheckpoint: '" + path + "' is a " + std::to_string(info.dimension) +
                              "D checkpoint, but the scene is " + std::to_string(Dim) + "D");
-  if (info.particles != ps.size())
+  if (info.particles != have)
     throw std::runtime_error("readCheckpoint: '" + path + "' holds " + std::to_string(info.particles) +
-                             " particles, but the scene produced " + std::to_string(ps.size()) +
+                             " particles, but the scene produced " + std::to_string(have) +
                              " (restart with the scene and the --set overrides that wrote the checkpoint)");
 
   // Read everything into a fresh set first, so a failure part-way leaves `sim` untouched.
@@ -275,15 +275,20 @@ void readCheckpoint(const std::string& path, Simulation<Dim>& sim) {
                 state.data(), "bodies");
   }
 
-  // Copy into the simulation's own views: its work arrays were sized for them.
-  Kokkos::deep_copy(ps.x, in.x);
-  Kokkos::deep_copy(ps.v, in.v);
-  Kokkos::deep_copy(ps.mass, in.mass);
-  Kokkos::deep_copy(ps.rho, in.rho);
-  Kokkos::deep_copy(ps.p, in.p);
-  Kokkos::deep_copy(ps.kind, in.kind);
-  Kokkos::deep_copy(ps.body, in.body);
-  Kokkos::deep_copy(ps.gid, in.gid);
+  if (sim.distributed()) {  // every rank read the whole file: each keeps its share
+    sim.adopt(std::move(in));
+  } else {
+    // Copy into the simulation's own views: its work arrays were sized for them.
+    auto& ps = sim.particles();
+    Kokkos::deep_copy(ps.x, in.x);
+    Kokkos::deep_copy(ps.v, in.v);
+    Kokkos::deep_copy(ps.mass, in.mass);
+    Kokkos::deep_copy(ps.rho, in.rho);
+    Kokkos::deep_copy(ps.p, in.p);
+    Kokkos::deep_copy(ps.kind, in.kind);
+    Kokkos::deep_copy(ps.body, in.body);
+    Kokkos::deep_copy(ps.gid, in.gid);
+  }
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     const double* r = state.data() + i * kBodyStateColumns;
     auto& b = bodies[i];

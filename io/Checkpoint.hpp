@@ -52,7 +52,8 @@ CheckpointInfo readCheckpointInfo(const std::string& path);
 // Overwrites the particle arrays and the clock of `sim` (built from the scene that wrote the
 // checkpoint) with the checkpoint's. Refuses, naming the file and both values, a checkpoint of
 // another dimension or another particle count than `sim` holds; any read error leaves `sim` as it
-// was. Throws std::runtime_error.
+// was. Throws std::runtime_error. Distributed runs: every rank reads the file and keeps its share, so a
+// checkpoint restarts on any number of ranks.
 template <int Dim>
 void readCheckpoint(const std::string& path, Simulation<Dim>& sim);
 

@@ -274,10 +274,6 @@ int run(const SceneInput& scene, const RunOptions& options) {
     Teuchos::writeParameterListToXmlFile(p, (dir / "scene.resolved.xml").string());
   }
   ranks.barrier();
-  if (ranks.size() > 1 && !options.restartFile.empty())
-    throw InputError("--restart on " + std::to_string(ranks.size()) +
-                     " MPI ranks is not supported yet (issue 15): restart on one rank (the checkpoint does not "
-                     "depend on the ranks that wrote it)");
 
   Simulation<Dim> sim(p);
   const long long nParticles = sim.count();
@@ -437,6 +433,9 @@ int run(const SceneInput& scene, const RunOptions& options) {
             << (steps ? double(iterSum) / steps : 0.0) << ", max " << iterMax
             << (fallbacks ? ", " + std::to_string(fallbacks) + " steps solved by the fallback solver" : std::string())
             << "\n"
+            << (ranks.size() > 1 ? "  ghosts exchanged anew " + std::to_string(sim.exchanges()) + " times (space cut anew " +
+                                       std::to_string(sim.rebalances()) + " times)\n"
+                                 : std::string())
             << "output: " << fs::absolute(dir).string() << " (diagnostics.csv, " << series.size()
             << " snapshots, particles.xmf for ParaView)\n" << std::defaultfloat;
   if (stoppedBy) {

@@ -341,8 +341,12 @@ RCP<const ParameterList> sceneValidParameters() {
                                     "Distributed runs (mpirun -np N plunge run SCENE): each rank owns the particles of its "
                                     "part of space (core/Partition.hpp); no effect on one rank");
     par.set("Rebalance Imbalance", 1.1,
-            "Cut space anew when the largest rank's particle count exceeds the mean by this factor",
-            atLeast(1.0));
+            "Cut space anew when the largest rank's work exceeds the mean by this factor", atLeast(1.0));
+    par.set("Solid Work", 1.0,
+            "The work of a wall or body particle in a step, that of a fluid particle being 1 (no predictor, "
+            "correction or shifting of its own): space is cut into equal shares of work (3D tank, 2 ranks: 1.0 "
+            "25.4 s, 0.6 27.2 s, 0.4 26.9 s for 10 steps)",
+            atLeast(0.0, 1.0));
 
     ParameterList& out = s->sublist("Output", false, "What the run writes");
     out.set("Directory", "output", "Output folder (the command line's --output wins)");

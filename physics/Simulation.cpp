@@ -215,11 +215,12 @@ Simulation<Dim>::Simulation(const ParameterList& scene) : scene_(scene) {
       throw std::invalid_argument("Geometry/Blocks: rigid bodies on " + std::to_string(comm_.size()) +
                                   " MPI ranks are not supported yet (issue 15); run this scene on one rank");
     rebalanceAbove_ = scene.sublist("Parallel").get<double>("Rebalance Imbalance");
-    // Cells of kHaloReach supports: a particle and its neighbour move up to (kHaloReach - 1) / 2
-    // supports each within a step from where the halo was made (checked every step).
+    solidWork_ = scene.sublist("Parallel").get<double>("Solid Work");
+    // Cells of kHaloReach supports: a particle and its neighbour may each move (kHaloReach - 1) / 2
+    // supports from where the halo was made before it could miss a neighbour (checkHaloReach).
     partition_ = std::make_unique<Partition<Dim>>(domain_, kHaloReach * kernel_->supportRadius(), comm_);
     halo_ = std::make_unique<Halo<Dim>>(comm_);
-    partition_->balance(ps_);  // every rank holds the whole set: the same cuts everywhere
+    partition_->balance(ps_, solidWork_);  // every rank holds the whole set: the same cuts everywhere
     halo_->distribute(ps_, *partition_);
     ++ordering_;
   }
@@ -245,7 +246,8 @@ Simulation<Dim>::~Simulation() = default;
 
 template <int Dim>
 double Simulation<Dim>::imbalance() const {
-  const double n = static_cast<double>(ps_.nOwned);
+  double n = 0.0;  // this rank's work (Parallel/Solid Work)
+  for (std::size_t a = 0; a < ps_.nOwned; ++a) n += ps_.solid(a) ? solidWork_ : 1.0;
   const double mean = comm_.sum(n) / comm_.size();
   return mean > 0.0 ? comm_.max(n) / mean : 1.0;
 }
@@ -268,13 +270,25 @@ ParticleSet<Dim> Simulation<Dim>::gathered() const {
 }
 
 template <int Dim>
+void Simulation<Dim>::adopt(ParticleSet<Dim> all) {
+  if (!distributed()) throw std::logic_error("Simulation::adopt: for distributed runs");
+  ps_ = std::move(all);
+  partition_->balance(ps_, solidWork_);
+  halo_->distribute(ps_, *partition_);
+  exchangeDue_ = true;
+  ++ordering_;
+}
+
+template <int Dim>
 void Simulation<Dim>::exchange() {
   halo_->update(ps_, *partition_);
   if (imbalance() > rebalanceAbove_) {
-    partition_->balance(ps_);
+    partition_->balance(ps_, solidWork_);
     halo_->update(ps_, *partition_);
+    ++rebalances_;
   }
   ++ordering_;
+  ++exchanges_;
 }
 
 template <int Dim>
@@ -389,12 +403,12 @@ void Simulation<Dim>::settle(double dt, bool atRest) {
 template <int Dim>
 void Simulation<Dim>::step() {
   if (!distributed()) {
-    stepOnRanks();
+    advance();
     return;
   }
   // One rank's failure cannot be met by the others mid-step (they wait in a collective): it ends the job.
   try {
-    stepOnRanks();
+    advance();
   } catch (const std::exception& e) {
     std::cerr << "plunge: rank " << comm_.rank() << " of " << comm_.size() << ": " << e.what() << std::endl;
     MPI_Abort(comm_.comm(), 1);
@@ -402,7 +416,7 @@ void Simulation<Dim>::step() {
 }
 
 template <int Dim>
-void Simulation<Dim>::stepOnRanks() {
+void Simulation<Dim>::advance() {
   auto tExchange = std::chrono::steady_clock::now();
   if (distributed()) {
     if (exchangeDue_) {

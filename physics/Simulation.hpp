@@ -61,6 +61,9 @@ class Simulation {
   // Before t = 0: the damped settling phase (Time Stepping/Settling Time).
   bool settling() const { return time_ < 0.0; }
   void setClock(double time, long long step) { time_ = time; step_ = step; }
+  // Distributed runs: every rank passes the same whole set (a checkpoint's, in global-id order) and
+  // keeps its share of it (collective).
+  void adopt(ParticleSet<Dim> all);
 
   // This rank's particles: owned [0, nOwned), then ghosts.
   ParticleSet<Dim>& particles() { return ps_; }
@@ -70,8 +73,12 @@ class Simulation {
   ParticleSet<Dim> gathered() const;
   const Communicator& ranks() const { return comm_; }
   bool distributed() const { return comm_.size() > 1; }
-  // The largest owned particle count over the mean (1: balanced).
+  // The largest rank's work over the mean (1: balanced; Parallel/Solid Work).
   double imbalance() const;
+  // Distributed runs: how many times the ghosts were exchanged anew (with migration), and of these
+  // how many also cut space anew.
+  long long exchanges() const { return exchanges_; }
+  long long rebalances() const { return rebalances_; }
   // Owned particles of a kind (or all) over the ranks.
   long long count(ParticleKind kind) const;
   long long count() const;
@@ -91,11 +98,12 @@ class Simulation {
   void checkFinite() const;
   void settle(double dt, bool atRest);
   void checkBodies() const;
-  void stepOnRanks();  // step() on one or all ranks
+  void advance();  // the step; step() adds what a failure on one of several ranks needs
   void checkHaloReach();  // and whether the next step starts with an exchange
   VectorView<Dim> xExchanged_;  // owned positions at the last exchange
   bool exchangeDue_ = true;
-  static constexpr double kHaloReach = 1.5;  // partition cells in kernel supports
+  long long exchanges_ = 0, rebalances_ = 0;
+  static constexpr double kHaloReach = 2.0;  // partition cells in kernel supports (3.0: 50 exchanges instead of 88 in 300 steps of the dam break at L/80, 70 % more ghosts, the same wall time)
 
   const Teuchos::ParameterList scene_;
   ParticleSet<Dim> ps_;
@@ -109,6 +117,7 @@ class Simulation {
   std::unique_ptr<Partition<Dim>> partition_;  // distributed runs only
   std::unique_ptr<Halo<Dim>> halo_;
   double rebalanceAbove_ = 1.1;  // Parallel/Rebalance Imbalance
+  double solidWork_ = 1.0;       // Parallel/Solid Work
   std::uint64_t ordering_ = 0;  // StepContext::ordering
   // Migration and a new halo (and a new balance when it is lost): at the first step and whenever a
   // particle has moved far enough since the last (checkHaloReach); in between the ghosts' values are

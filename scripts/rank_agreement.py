@@ -2,6 +2,7 @@
 """Runs one scene on 1, 2 and 3 MPI ranks and checks that the runs agree (issue 15).
 
     rank_agreement.py SCENE OUT_DIR [--steps N] [--ranks 1 2 3] [--plunge BINARY] [--set PATH=VALUE]...
+                      [--restart STEP:WRITERS:READERS]
 
 Each run writes OUT_DIR/ranksK; the last snapshots are compared particle by particle (by global
 id) against the one-rank run. The runs differ only in the order of floating-point sums and in how
@@ -9,9 +10,12 @@ the distributed preconditioner is applied, so they agree to about the pressure s
 (Linear Solver/Solver Parameters/Convergence Tolerance, read from the scene as run): the targets
 are |p - p1|max <= tol |p1|max, |u - u1|max <= tol |u1|max and |x - x1|max <= tol dx. Prints one
 PASS/FAIL line per rank count and quantity; exit status 1 on any failure (a run that fails too).
+--restart 60:2:3 adds a run that writes a checkpoint at step 60 on 2 ranks and is continued from it
+to the last step on 3, compared like the others (a checkpoint does not depend on the ranks).
 """
 import argparse
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -22,18 +26,23 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import validation_common as vc  # noqa: E402
 
 
-def run(plunge, scene, out, ranks, steps, sets):
-    shutil.rmtree(out, ignore_errors=True)  # no snapshot of an earlier run is taken for this one's
+def run(plunge, scene, out, ranks, steps, sets, restart=None, fresh=True):
+    if fresh:
+        shutil.rmtree(out, ignore_errors=True)  # no snapshot of an earlier run is taken for this one's
     cmd = ["mpirun", "--oversubscribe", "--allow-run-as-root", "--mca", "mpi_yield_when_idle", "1",
            "-np", str(ranks), plunge, "run", scene, "--output", out, "--threads", "1",
            "--set", f"Time Stepping/Maximum Steps={steps}", "--set", "Output/Snapshot Interval=0",
-           "--set", f"Output/Snapshot Every Steps={steps}"]
+           "--set", f"Output/Snapshot Every Steps={steps}", "--set", f"Output/Checkpoint Every Steps={steps}"]
+    if restart:
+        cmd += ["--restart", restart]
     for s in sets:
         cmd += ["--set", s]
     r = subprocess.run(cmd, capture_output=True, text=True)
     if r.returncode != 0 or "run finished" not in r.stdout:
         print(r.stdout[-3000:], r.stderr[-3000:])
         raise SystemExit(f"FAIL  {ranks} ranks: the run failed (exit status {r.returncode})")
+    if restart and not re.search(r"^restart: .* at step [1-9]", r.stdout, re.M):
+        raise SystemExit(f"FAIL  {ranks} ranks: the run did not continue from {restart}")
     return vc.load_snapshot(vc.snapshot_paths(out)[-1])
 
 
@@ -45,24 +54,34 @@ def main():
     ap.add_argument("--ranks", type=int, nargs="+", default=[1, 2, 3])
     ap.add_argument("--plunge", default=os.path.join(vc.ROOT, "build", "plunge"))
     ap.add_argument("--set", action="append", default=[])
+    ap.add_argument("--restart", help="STEP:WRITERS:READERS")
     a = ap.parse_args()
     snaps = {k: run(a.plunge, a.scene, os.path.join(a.out, f"ranks{k}"), k, a.steps, a.set) for k in a.ranks}
+    labels = {k: f"{k} ranks" for k in a.ranks}
+    if a.restart:
+        step, writers, readers = (int(v) for v in a.restart.split(":"))
+        out = os.path.join(a.out, f"restart{writers}to{readers}")
+        run(a.plunge, a.scene, out, writers, step, a.set)
+        key = f"restart{writers}to{readers}"
+        snaps[key] = run(a.plunge, a.scene, out, readers, a.steps, a.set,
+                         restart=os.path.join(out, "checkpoint.h5"), fresh=False)
+        labels[key] = f"{writers} ranks to step {step}, then {readers}"
     ref_dir = os.path.join(a.out, f"ranks{a.ranks[0]}")
     tol = vc.read_param(ref_dir, "Convergence Tolerance", within="Solver Parameters")
     dx = vc.read_param(ref_dir, "Particle Spacing")
     ref = snaps[a.ranks[0]]
     ok = True
-    for k in a.ranks[1:]:
+    for k in [r for r in snaps if r != a.ranks[0]]:
         s = snaps[k]
         if s["step"] != ref["step"] or not np.array_equal(s["id"], ref["id"]):
-            print(f"FAIL  {k} ranks: step {s['step']} / {len(s['id'])} particles against {ref['step']} / {len(ref['id'])}")
+            print(f"FAIL  {labels[k]}: step {s['step']} / {len(s['id'])} particles against {ref['step']} / {len(ref['id'])}")
             ok = False
             continue
         for name, key, scale in (("pressure", "pressure", np.abs(ref["pressure"]).max()),
                                  ("velocity", "velocity", np.abs(ref["velocity"]).max()),
                                  ("position", "position", dx)):
             diff = np.abs(s[key] - ref[key]).max() / scale
-            ok &= vc.check(f"{os.path.basename(a.scene)} after {ref['step']} steps, {k} ranks against "
+            ok &= vc.check(f"{os.path.basename(a.scene)} after {ref['step']} steps, {labels[k]} against "
                            f"{a.ranks[0]}: max {name} difference (relative)", diff, tol)
     return 0 if ok else 1
 

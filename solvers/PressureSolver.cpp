@@ -199,6 +199,7 @@ struct PressureSolver::Impl {
   // Preconditioner Reuse: the last one set up and the matrix it was set up on.
   RCP<OP> lastPrec;
   RCP<Matrix> precMatrix;
+  long long lastSetup = 0;  // the solve index of the last set-up
   RCP<BelosFactory> factory = rcp(new BelosFactory);
   RCP<Belos::SolverManager<SC, MV, OP>> belos;
   std::unique_ptr<PressureSolver> fallback;  // On Failure = Fallback
@@ -320,15 +321,19 @@ struct PressureSolver::Impl {
     report.tMatrix = seconds(t0);
     t0 = std::chrono::steady_clock::now();
     // Between set-ups (Preconditioner Reuse) the last one is applied as it is, also to a matrix
-    // with another graph on the same maps; otherwise it is set up on this matrix.
+    // with another graph on the same maps; otherwise it is set up on this matrix. New maps (a
+    // distributed run's migration) force a set-up; the next scheduled one then waits until the
+    // forced one is N solves old (on one rank every set-up is scheduled: the schedule is the step's).
     RCP<OP> M;
-    if (!newMaps && !lastPrec.is_null() && solveIndex % params.get<int>("Preconditioner Reuse") != 0) {
+    const int reuse = params.get<int>("Preconditioner Reuse");
+    if (!newMaps && !lastPrec.is_null() && (solveIndex % reuse != 0 || solveIndex - lastSetup < reuse)) {
       M = lastPrec;
       report.preconditionerReused = true;
     } else {
       M = preconditioner(precMatrix.get() == A.get());
       lastPrec = M;
       precMatrix = A;
+      lastSetup = solveIndex;
     }
     report.tPrecond = seconds(t0);
 

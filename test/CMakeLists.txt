@@ -291,15 +291,16 @@ plunge_mpi_test(test_distributed_poisson verification SOURCES DistributedPoisson
 # The same scene on 1, 2 and 3 ranks agrees to the pressure solver's tolerance (scripts/rank_agreement.py):
 # the dam break and the elliptical drop over 100 steps, the periodic Taylor-Green vortex over 20 (it
 # amplifies any perturbation of 1e-9 to 1e-5 within ten steps from step 30, on one rank too: a
-# changed solver tolerance does the same), the 3D dam break over 10 steps at a coarse spacing.
+# changed solver tolerance does the same), the 3D dam break over 10 steps at a coarse spacing; and
+# a checkpoint written on 2 (3) ranks continued on 3 (1).
 function(plunge_rank_agreement name scene steps)
   add_test(NAME "mpi:agreement:${name}"
     COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/rank_agreement.py ${PROJECT_SOURCE_DIR}/examples/${scene}
             ${CMAKE_CURRENT_BINARY_DIR}/agreement-${name} --steps ${steps} --plunge $<TARGET_FILE:plunge> ${ARGN})
   set_tests_properties("mpi:agreement:${name}" PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 600)
 endfunction()
-plunge_rank_agreement(dam_break dam_break/scene.xml 100)
-plunge_rank_agreement(elliptical_drop elliptical_drop/scene.xml 100)
+plunge_rank_agreement(dam_break dam_break/scene.xml 100 --restart 60:2:3)
+plunge_rank_agreement(elliptical_drop elliptical_drop/scene.xml 100 --restart 50:3:1)
 plunge_rank_agreement(taylor_green-periodic taylor_green/scene.xml 20)
 plunge_rank_agreement(dam_break-box3d dam_break/box3d.xml 10 --set "Geometry/Particle Spacing=0.0146")
 # What does not run distributed yet is refused on several ranks, naming it.

@@ -5,6 +5,7 @@
 #include "core/Geometry.hpp"
 #include "core/Halo.hpp"
 #include "core/NeighbourSearch.hpp"
+#include "ShareByGlobalId.hpp"
 
 #include <gtest/gtest.h>
 
@@ -36,29 +37,6 @@ ParticleSet<Dim> globalParticles(double dx) {
   return ps;
 }
 
-// The particles of `all` with gid % size == rank: a share that ignores space, as before balancing.
-template <int Dim>
-ParticleSet<Dim> share(const ParticleSet<Dim>& all, const Communicator& comm) {
-  std::vector<std::size_t> mine;
-  for (std::size_t i = 0; i < all.size(); ++i)
-    if (all.gid(i) % comm.size() == comm.rank()) mine.push_back(i);
-  ParticleSet<Dim> ps;
-  ps.allocate(mine.size());
-  for (std::size_t j = 0; j < mine.size(); ++j) {
-    const std::size_t i = mine[j];
-    for (int d = 0; d < Dim; ++d) {
-      ps.x(j, d) = all.x(i, d);
-      ps.v(j, d) = all.v(i, d);
-    }
-    ps.mass(j) = all.mass(i);
-    ps.rho(j) = all.rho(i);
-    ps.kind(j) = all.kind(i);
-    ps.body(j) = -1;
-    ps.gid(j) = all.gid(i);
-  }
-  return ps;
-}
-
 template <int Dim>
 Domain<Dim> unitDomain(bool periodicX) {
   Domain<Dim> dom;
@@ -78,7 +56,7 @@ void expectGlobalNeighbours(double dx, bool periodicX) {
   const ParticleSet<Dim> all = globalParticles<Dim>(dx);
   const NeighbourList ref = NeighbourSearch<Dim>::bruteForce(all, dom, radius);
 
-  ParticleSet<Dim> ps = share(all, comm);
+  ParticleSet<Dim> ps = test::share(all, comm);
   Partition<Dim> partition(dom, radius, comm);
   partition.balance(ps);
   Halo<Dim> halo(comm);
@@ -124,7 +102,7 @@ TEST(Decomposition, RefreshCopiesOwnersValuesToGhosts) {
   const Communicator comm;
   const auto dom = unitDomain<2>(true);
   const double dx = 0.02, radius = 3.0 * dx;
-  ParticleSet<2> ps = share(globalParticles<2>(dx), comm);
+  ParticleSet<2> ps = test::share(globalParticles<2>(dx), comm);
   Partition<2> partition(dom, radius, comm);
   partition.balance(ps);
   Halo<2> halo(comm);
@@ -154,7 +132,7 @@ TEST(Decomposition, MigrationFollowsTheParticlesAcrossBoundaries) {
   dom.periodic[1] = true;
   const double dx = 0.02, radius = 3.0 * dx;
   const ParticleSet<2> all = globalParticles<2>(dx);
-  ParticleSet<2> ps = share(all, comm);
+  ParticleSet<2> ps = test::share(all, comm);
   Partition<2> partition(dom, radius, comm);
   partition.balance(ps);
   Halo<2> halo(comm);
@@ -186,4 +164,28 @@ TEST(Decomposition, MigrationFollowsTheParticlesAcrossBoundaries) {
   EXPECT_EQ(comm.sum(gidSum), n * (n - 1) / 2);  // each global id once
   // The ghosts carry the moved particles' new values too.
   for (std::size_t a = ps.nOwned; a < ps.size(); ++a) EXPECT_EQ(ps.p(a), 2.0 * ps.gid(a));
+}
+
+// Balancing by work: with walls counting half, each rank gets an equal share of fluid + wall / 2.
+TEST(Decomposition, BalanceSharesTheWork) {
+  const Communicator comm;
+  const auto dom = unitDomain<2>(false);
+  const double dx = 0.02, radius = 3.0 * dx;
+  ParticleSet<2> ps = test::share(globalParticles<2>(dx), comm);
+  for (std::size_t a = 0; a < ps.nOwned; ++a)
+    if (ps.x(a, 1) < 0.3) ps.kind(a) = static_cast<int>(ParticleKind::Wall);  // the bottom 30 %: walls
+  Partition<2> partition(dom, radius, comm);
+  partition.balance(ps, 0.5);
+  Halo<2> halo(comm);
+  halo.update(ps, partition);
+  double work = 0.0;
+  for (std::size_t a = 0; a < ps.nOwned; ++a) work += ps.solid(a) ? 0.5 : 1.0;
+  const double mean = comm.sum(work) / comm.size();
+  const double perCell = std::pow(radius / dx, 2);
+  EXPECT_LE(std::abs(work - mean), 2.0 * perCell + 1.0) << "rank " << comm.rank() << ": work " << work;
+  // By count the shares differ: the ranks holding walls own more particles.
+  if (comm.size() > 1) {
+    const long long n = static_cast<long long>(ps.nOwned);
+    EXPECT_GT(comm.max(n) + comm.max(-n), 2.0 * perCell);
+  }
 }

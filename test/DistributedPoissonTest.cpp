@@ -10,6 +10,7 @@
 #include "physics/PressureSystem.hpp"
 #include "io/ParameterTools.hpp"
 #include "solvers/PressureSolver.hpp"
+#include "ShareByGlobalId.hpp"
 
 #include <Teuchos_XMLParameterListHelpers.hpp>
 
@@ -36,19 +37,7 @@ Solution solve(double dx, const Teuchos::ParameterList& solverParams, const Comm
   ParticleBuilder<Dim> builder;
   builder.add(fillEllipsoid<Dim>(centre, axes, dx), ParticleKind::Fluid, 1.0, dx);
   const ParticleSet<Dim> all = builder.build();
-  std::vector<std::size_t> mine;
-  for (std::size_t i = 0; i < all.size(); ++i)
-    if (all.gid(i) % comm.size() == comm.rank()) mine.push_back(i);
-  ParticleSet<Dim> ps;
-  ps.allocate(mine.size());
-  for (std::size_t j = 0; j < mine.size(); ++j) {
-    for (int d = 0; d < Dim; ++d) ps.x(j, d) = all.x(mine[j], d);
-    ps.mass(j) = all.mass(mine[j]);
-    ps.rho(j) = all.rho(mine[j]);
-    ps.kind(j) = all.kind(mine[j]);
-    ps.body(j) = -1;
-    ps.gid(j) = all.gid(mine[j]);
-  }
+  ParticleSet<Dim> ps = test::share(all, comm);
 
   Domain<Dim> domain;
   domain.lo.fill(-1.2);
