@@ -514,16 +514,19 @@ void Simulation<Dim>::advance() {
 
 // The halo holds the particles in the cells next to this rank's as they were at the last exchange;
 // a particle and its neighbour may each move (kHaloReach - 1) / 2 supports from there before a
-// neighbour could be missed. Past half of that (anywhere), the next step starts with an exchange;
-// a step moves a particle by CFL Factor h (0.1 supports at the default 0.2), so the limit is not
-// reached in between (checked).
+// neighbour could be missed (checked). A new halo means new PPE maps and so a preconditioner set-up:
+// the next step starts with an exchange when it sets the preconditioner up anyway (Linear Solver/
+// Preconditioner Reuse) and a particle has moved a quarter of the allowance, or at any step once one
+// is within two of this step's largest moves of the allowance.
 template <int Dim>
 void Simulation<Dim>::checkHaloReach() {
   const double limit = 0.5 * (kHaloReach - 1.0) * kernel_->supportRadius();
-  double moved2 = 0.0;
+  double moved2 = 0.0, step2 = 0.0;
   std::size_t farthest = 0;
   for (std::size_t a = 0; a < ps_.nOwned; ++a) {
     const Vec<Dim> moved = domain_.separation(&ps_.x(a, 0), &xExchanged_(a, 0));
+    const Vec<Dim> inStep = domain_.separation(&ps_.x(a, 0), &x0_(a, 0));
+    step2 = std::max(step2, dot<Dim>(inStep, inStep));
     const double m2 = dot<Dim>(moved, moved);
     if (m2 > moved2) {
       moved2 = m2;
@@ -537,7 +540,11 @@ void Simulation<Dim>::checkHaloReach() {
         << " m): lower Time Stepping/CFL Factor or the time step";
     throw std::runtime_error(msg.str());
   }
-  exchangeDue_ = comm_.max(std::sqrt(moved2)) > 0.5 * limit;
+  double far[2] = {std::sqrt(moved2), std::sqrt(step2)};
+  comm_.max(far, 2);
+  const int reuse = scene_.sublist("Linear Solver").get<int>("Preconditioner Reuse");
+  const bool setUpNext = reuse <= 1 || (step_ + 1) % reuse == 0;  // the next step's solve index
+  exchangeDue_ = far[0] > limit - 2.0 * far[1] || (setUpNext && far[0] > 0.25 * limit);
 }
 
 template <int Dim>

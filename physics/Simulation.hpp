@@ -10,8 +10,9 @@
 //   shifting, wall checks                          PostStep modules
 //
 // On several MPI ranks (mpirun) each rank owns the particles of its part of space (core/Partition.hpp)
-// and holds ghosts around it (core/Halo.hpp): the step starts with migration and a new halo, and the
-// ghosts' positions, velocities and pressures are refreshed before the sweeps that read them. The
+// and holds ghosts around it (core/Halo.hpp): a step starts with migration and a new halo once the
+// particles have moved far enough (exchange), and the ghosts' positions, velocities and pressures are
+// refreshed before the sweeps that read them. The
 // step's numbers (time step, diagnostics) are reduced over the ranks, so every rank takes the same
 // step; the pressure system is one distributed matrix.
 #pragma once
