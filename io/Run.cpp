@@ -54,17 +54,22 @@ struct OutputFields {
   }
 };
 
-// Collective in a distributed run: rank 0 writes all ranks' particles in global-id order.
+// Collective in a distributed run: every rank writes its owned particles as the rows of their global
+// ids (parallel HDF5), so the file is the one a single rank writes.
 template <int Dim>
 void writeParticles(const fs::path& dir, const Simulation<Dim>& sim, const OutputFields& fields,
                     std::vector<XdmfEntry>& series) {
   const std::string name = snapshotFileName(sim.stepCount());
   if (!series.empty() && series.back().h5File == name) return;  // already written at this step
-  const ParticleSet<Dim> all = sim.distributed() ? sim.gathered() : ParticleSet<Dim>();
-  const auto& ps = sim.distributed() ? all : sim.particles();
+  const auto& ps = sim.particles();
   SnapshotFields f;
   f.dim = Dim;
-  f.n = ps.size();
+  f.n = ps.nOwned;
+  if (sim.distributed()) {
+    f.comm = sim.ranks().comm();
+    f.row = ps.gid.data();
+    f.globalRows = static_cast<std::size_t>(sim.count());
+  }
   f.position = ps.x.data();
   f.velocity = fields.velocity ? ps.v.data() : nullptr;
   f.pressure = fields.pressure ? ps.p.data() : nullptr;
@@ -75,8 +80,9 @@ void writeParticles(const fs::path& dir, const Simulation<Dim>& sim, const Outpu
   f.time = sim.time();
   f.step = sim.stepCount();
   series.push_back({name, sim.time()});
-  if (!sim.ranks().root()) return;
   writeSnapshot((dir / name).string(), f);
+  if (!sim.ranks().root()) return;
+  if (sim.distributed()) f.n = f.globalRows;  // the file's layout
   writeXdmfSeries((dir / "particles.xmf").string(), series, f);
 }
 

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <system_error>
+#include <vector>
 
 namespace plunge {
 namespace {
@@ -22,19 +23,45 @@ struct Writer {
   hid_t file;
   hid_t dcpl;
   const std::string& path;
+  const SnapshotFields* distributed = nullptr;  // collective writes of this rank's rows
 
   // cols == 0: 1-D dataset of `rows`; otherwise rows x cols.
   void dataset(const char* name, hid_t fileType, hid_t memType, const void* data, hsize_t rows,
                hsize_t cols) const {
     const std::string what = std::string("dataset '") + name + "'";
-    const hsize_t dims[2] = {rows, cols};
+    const hsize_t fileRows = distributed ? distributed->globalRows : rows;
+    const hsize_t dims[2] = {fileRows, cols};
     Handle space(H5Screate_simple(cols ? 2 : 1, dims, nullptr), H5Sclose);
     if (!space.valid()) fail("writeSnapshot", path, "creating dataspace of " + what);
     Handle set(H5Dcreate2(file, name, fileType, space.get(), H5P_DEFAULT, dcpl, H5P_DEFAULT),
                H5Dclose);
     if (!set.valid()) fail("writeSnapshot", path, "creating " + what);
-    // HDF5 rejects a null buffer even for zero elements.
-    if (rows > 0 && H5Dwrite(set.get(), memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+    if (!distributed) {
+      // HDF5 rejects a null buffer even for zero elements.
+      if (rows > 0 && H5Dwrite(set.get(), memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+        fail("writeSnapshot", path, "writing " + what);
+      return;
+    }
+    // This rank's rows, element by element (rows are global ids, not a contiguous block), in one
+    // collective write; a rank with none selects nothing but takes part.
+    const hsize_t width = cols ? cols : 1;
+    std::vector<hsize_t> at;
+    at.reserve(rows * width * (cols ? 2 : 1));
+    for (hsize_t i = 0; i < rows; ++i)
+      for (hsize_t c = 0; c < width; ++c) {
+        at.push_back(static_cast<hsize_t>(distributed->row[i]));
+        if (cols) at.push_back(c);
+      }
+    const hsize_t count = rows * width;
+    Handle memory(H5Screate_simple(1, &count, nullptr), H5Sclose);
+    Handle dxpl(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
+    if (!memory.valid() || !dxpl.valid() || H5Pset_dxpl_mpio(dxpl.get(), H5FD_MPIO_COLLECTIVE) < 0 ||
+        (count > 0 ? H5Sselect_elements(space.get(), H5S_SELECT_SET, count, at.data())
+                   : H5Sselect_none(space.get())) < 0 ||
+        (count == 0 && H5Sselect_none(memory.get()) < 0))
+      fail("writeSnapshot", path, "selecting this rank's rows of " + what);
+    static const double none = 0.0;  // HDF5 rejects a null buffer even for zero elements
+    if (H5Dwrite(set.get(), memType, memory.get(), space.get(), dxpl.get(), count > 0 ? data : &none) < 0)
       fail("writeSnapshot", path, "writing " + what);
   }
 
@@ -56,10 +83,19 @@ void writeFile(const std::string& tmpPath, const std::string& path, const Snapsh
       H5Pset_fill_time(dcpl.get(), H5D_FILL_TIME_NEVER) < 0)
     fail("writeSnapshot", path, "setting dataset properties");
 
-  Handle file(H5Fcreate(tmpPath.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+  const bool distributed = f.comm != MPI_COMM_NULL;
+  if (distributed)
+    for (std::size_t i = 0; i < f.n; ++i)
+      if (f.row[i] < 0 || static_cast<std::size_t>(f.row[i]) >= f.globalRows)
+        fail("writeSnapshot", path, "row " + std::to_string(f.row[i]) + " of a particle is outside the " +
+                                        std::to_string(f.globalRows) + " rows (global ids must be 0 .. N-1)");
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  if (!fapl.valid() || (distributed && H5Pset_fapl_mpio(fapl.get(), f.comm, MPI_INFO_NULL) < 0))
+    fail("writeSnapshot", path, "setting file access properties");
+  Handle file(H5Fcreate(tmpPath.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
   if (!file.valid()) fail("writeSnapshot", path, "creating temporary file '" + tmpPath + "'");
 
-  const Writer w{file.get(), dcpl.get(), path};
+  const Writer w{file.get(), dcpl.get(), path, distributed ? &f : nullptr};
   // Explicit little-endian file types keep the files identical across platforms.
   const int dimension = f.dim;
   const long long step = f.step;
@@ -171,14 +207,17 @@ void writeSnapshot(const std::string& path, const SnapshotFields& fields) {
                                 std::to_string(fields.dim));
   const QuietHdf5Errors quiet;
   const std::string tmpPath = path + ".tmp";
+  int rank = 0;
+  if (fields.comm != MPI_COMM_NULL) MPI_Comm_rank(fields.comm, &rank);
   try {
     writeFile(tmpPath, path, fields);
   } catch (...) {
     std::error_code ignored;
-    fs::remove(tmpPath, ignored);
+    if (rank == 0) fs::remove(tmpPath, ignored);
     throw;
   }
-  commit("writeSnapshot", tmpPath, path);
+  if (rank == 0) commit("writeSnapshot", tmpPath, path);
+  if (fields.comm != MPI_COMM_NULL) MPI_Barrier(fields.comm);  // the file is there for every rank
 }
 
 std::string snapshotFileName(long long step) {

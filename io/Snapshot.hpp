@@ -1,6 +1,9 @@
 // Particle snapshots in HDF5 (one file per output step) and the XDMF 3 index ParaView opens them by.
-// Plain HDF5 C API, serial access: each call writes or reads one whole file from one process.
+// Plain HDF5 C API: a file is written by one process, or collectively by all ranks of a distributed
+// run (parallel HDF5, MPI-IO), each writing its particles' rows; it is read by one process.
 #pragma once
+
+#include <mpi.h>
 
 #include <cstddef>
 #include <string>
@@ -21,6 +24,11 @@ struct SnapshotFields {
   const long long* id = nullptr;      // n (global id)
   double time = 0.0;
   long long step = 0;
+  // A distributed run writes collectively over `comm` (every rank calls writeSnapshot): this rank's
+  // n particles are the rows row[0..n) of datasets of globalRows rows (their global ids).
+  MPI_Comm comm = MPI_COMM_NULL;
+  const long long* row = nullptr;
+  std::size_t globalRows = 0;
 };
 
 // Writes one snapshot file: datasets "position" and "velocity" (n x dim, float64), "pressure" and
