@@ -49,19 +49,22 @@ std::vector<double> bodyState(const RigidBodies<Dim>& bodies) {
 struct Writer {
   hid_t dcpl;
   const std::string& path;
+  // A distributed run: every rank writes its owned particles at the rows of their global ids, of
+  // datasets of fileRows rows (collectively); the scene text is written by rank 0.
+  const long long* row = nullptr;
+  hsize_t fileRows = 0;
+  bool writesShared = true;  // this rank writes the datasets every rank holds the same (the scene)
 
   // cols == 0: 1-D dataset of `rows`; otherwise rows x cols.
   void dataset(hid_t where, const char* name, hid_t fileType, hid_t memType, const void* data,
                hsize_t rows, hsize_t cols) const {
     const std::string what = std::string("dataset '") + name + "'";
-    const hsize_t dims[2] = {rows, cols};
+    const hsize_t dims[2] = {row ? fileRows : rows, cols};
     Handle space(H5Screate_simple(cols ? 2 : 1, dims, nullptr), H5Sclose);
     if (!space.valid()) fail("writeCheckpoint", path, "creating dataspace of " + what);
     Handle set(H5Dcreate2(where, name, fileType, space.get(), H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose);
     if (!set.valid()) fail("writeCheckpoint", path, "creating " + what);
-    // HDF5 rejects a null buffer even for zero elements.
-    if (rows > 0 && H5Dwrite(set.get(), memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
-      fail("writeCheckpoint", path, "writing " + what);
+    if (!writeRows(set.get(), memType, data, rows, cols, row)) fail("writeCheckpoint", path, "writing " + what);
   }
 
   void text(hid_t where, const char* name, const std::string& value) const {
@@ -73,7 +76,7 @@ struct Writer {
                H5Dclose);
     if (!set.valid()) fail("writeCheckpoint", path, "creating " + what);
     const std::string padded = value.empty() ? std::string(1, '\0') : value;
-    if (H5Dwrite(set.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, padded.data()) < 0)
+    if (writesShared && H5Dwrite(set.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, padded.data()) < 0)
       fail("writeCheckpoint", path, "writing " + what);
   }
 
@@ -95,10 +98,17 @@ void writeFile(const std::string& tmpPath, const std::string& path, const Simula
   if (!dcpl.valid() || H5Pset_layout(dcpl.get(), H5D_CONTIGUOUS) < 0 ||
       H5Pset_fill_time(dcpl.get(), H5D_FILL_TIME_NEVER) < 0)
     fail("writeCheckpoint", path, "setting dataset properties");
-  Handle file(H5Fcreate(tmpPath.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+  const bool distributed = sim.distributed();
+  if (distributed && !sim.bodies().empty())
+    throw std::logic_error("writeCheckpoint: rigid bodies in a distributed run");  // refused at set-up
+  Handle fapl = fileAccess(distributed ? sim.ranks().comm() : MPI_COMM_NULL);
+  if (!fapl.valid()) fail("writeCheckpoint", path, "setting file access properties");
+  Handle file(H5Fcreate(tmpPath.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
   if (!file.valid()) fail("writeCheckpoint", path, "creating temporary file '" + tmpPath + "'");
 
-  const Writer w{dcpl.get(), path};
+  const long long total = sim.count();
+  const Writer w{dcpl.get(), path, distributed ? ps.gid.data() : nullptr, static_cast<hsize_t>(total),
+                 sim.ranks().root()};
   const hid_t root = file.get();
   {
     Handle type = stringType(std::char_traits<char>::length(kFormat));
@@ -106,7 +116,7 @@ void writeFile(const std::string& tmpPath, const std::string& path, const Simula
     w.attribute(root, "format", type.get(), type.get(), kFormat);
   }
   const int dimension = Dim;
-  const long long n = static_cast<long long>(ps.size()), step = sim.stepCount();
+  const long long n = total, step = sim.stepCount();
   const double time = sim.time();
   w.attribute(root, "version", H5T_STD_I32LE, H5T_NATIVE_INT, &kVersion);
   w.attribute(root, "dimension", H5T_STD_I32LE, H5T_NATIVE_INT, &dimension);
@@ -118,7 +128,7 @@ void writeFile(const std::string& tmpPath, const std::string& path, const Simula
   Handle group(H5Gcreate2(root, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
   if (!group.valid()) fail("writeCheckpoint", path, "creating group '/particles'");
   const hid_t g = group.get();
-  const hsize_t rows = ps.size();
+  const hsize_t rows = ps.nOwned;
   // LayoutRight views: x.data() is row-major n x Dim, exactly the dataset's layout.
   w.dataset(g, "x", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, ps.x.data(), rows, Dim);
   w.dataset(g, "v", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, ps.v.data(), rows, Dim);
@@ -203,10 +213,9 @@ void readDataset(hid_t group, const std::string& path, const char* name, hid_t m
 
 template <int Dim>
 void writeCheckpoint(const std::string& path, const Simulation<Dim>& sim, const Teuchos::ParameterList& scene) {
-  // Distributed: rank 0 writes every rank's particles in global-id order (collective).
-  const ParticleSet<Dim> all = sim.distributed() ? sim.gathered() : ParticleSet<Dim>();
-  if (!sim.ranks().root()) return;
-  const ParticleSet<Dim>& ps = sim.distributed() ? all : sim.particles();
+  // Distributed: every rank writes its particles' rows (parallel HDF5, collective).
+  const ParticleSet<Dim>& ps = sim.particles();
+  const bool root = sim.ranks().root();
   std::ostringstream xml;
   Teuchos::writeParameterListToXmlOStream(scene, xml);
   const QuietHdf5Errors quiet;
@@ -215,11 +224,12 @@ void writeCheckpoint(const std::string& path, const Simulation<Dim>& sim, const 
     writeFile(tmpPath, path, sim, ps, xml.str());
   } catch (...) {
     std::error_code ignored;
-    fs::remove(tmpPath, ignored);
+    if (root) fs::remove(tmpPath, ignored);
     throw;
   }
   std::error_code ec;
-  fs::rename(tmpPath, path, ec);
+  if (root) fs::rename(tmpPath, path, ec);
+  if (sim.distributed()) sim.ranks().barrier();  // the checkpoint is there for every rank
   if (ec) {
     std::error_code ignored;
     fs::remove(tmpPath, ignored);

@@ -1,5 +1,5 @@
 // Restart checkpoints: the complete state a Simulation needs to continue bit-for-bit, in one HDF5
-// file (plain C API, serial, like the snapshots).
+// file (plain C API; written collectively by the ranks of a distributed run, like the snapshots).
 //
 // Layout (version 1):
 //   /                    attributes "format" (string "plunge checkpoint"), "version" (int32, 1),
@@ -31,8 +31,8 @@ namespace plunge {
 // Writes the checkpoint of `sim` (run from `scene`, recorded as /scene) as "<path>.tmp" and renames
 // it onto `path` once complete, so an existing checkpoint is replaced atomically: a run killed
 // mid-write leaves the previous one intact. Throws std::runtime_error naming the path on failure.
-// Collective in a distributed run: rank 0 writes all ranks' particles in global-id order, so the file
-// does not depend on the number of ranks.
+// Collective in a distributed run: every rank writes its particles at the rows of their global ids
+// (parallel HDF5), so the file does not depend on the number of ranks.
 template <int Dim>
 void writeCheckpoint(const std::string& path, const Simulation<Dim>& sim,
                      const Teuchos::ParameterList& scene);

@@ -4,6 +4,9 @@
 #pragma once
 
 #include <hdf5.h>
+#include <mpi.h>
+
+#include <vector>
 
 #include <stdexcept>
 #include <string>
@@ -103,6 +106,41 @@ inline Handle openDataset(const char* function, hid_t object, const std::string&
     fail(function, path, "checking the shape of " + what);
   rows = dims[0];
   return set;
+}
+
+// Writes rows x max(cols, 1) values of `memType` into dataset `set` (rows x cols, or rows for cols
+// == 0): the whole dataset when `row` is null, else, collectively over the file's MPI communicator
+// (every rank calls it), the rows row[0..rows) of a dataset with more rows (a distributed run's
+// particles at their global ids; a rank with none takes part selecting nothing). False on failure.
+inline bool writeRows(hid_t set, hid_t memType, const void* data, hsize_t rows, hsize_t cols, const long long* row) {
+  static const double none = 0.0;  // HDF5 rejects a null buffer even for zero elements
+  if (!row) return rows == 0 || H5Dwrite(set, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0;
+  const hsize_t width = cols ? cols : 1, count = rows * width;
+  std::vector<hsize_t> at;
+  at.reserve(count * (cols ? 2 : 1));
+  for (hsize_t i = 0; i < rows; ++i)
+    for (hsize_t c = 0; c < width; ++c) {
+      at.push_back(static_cast<hsize_t>(row[i]));
+      if (cols) at.push_back(c);
+    }
+  Handle space(H5Dget_space(set), H5Sclose);
+  Handle memory(H5Screate_simple(1, &count, nullptr), H5Sclose);
+  Handle dxpl(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
+  if (!space.valid() || !memory.valid() || !dxpl.valid() || H5Pset_dxpl_mpio(dxpl.get(), H5FD_MPIO_COLLECTIVE) < 0)
+    return false;
+  if (count > 0 ? H5Sselect_elements(space.get(), H5S_SELECT_SET, count, at.data()) < 0
+                : (H5Sselect_none(space.get()) < 0 || H5Sselect_none(memory.get()) < 0))
+    return false;
+  return H5Dwrite(set, memType, memory.get(), space.get(), dxpl.get(), count > 0 ? data : &none) >= 0;
+}
+
+// A file access property list: MPI-IO over `comm` (collective access by its ranks), or the default
+// for MPI_COMM_NULL.
+inline Handle fileAccess(MPI_Comm comm) {
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  if (fapl.valid() && comm != MPI_COMM_NULL && H5Pset_fapl_mpio(fapl.get(), comm, MPI_INFO_NULL) < 0)
+    return Handle(H5I_INVALID_HID, H5Pclose);
+  return fapl;
 }
 
 }  // namespace plunge::hdf5

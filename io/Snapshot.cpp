@@ -36,32 +36,7 @@ struct Writer {
     Handle set(H5Dcreate2(file, name, fileType, space.get(), H5P_DEFAULT, dcpl, H5P_DEFAULT),
                H5Dclose);
     if (!set.valid()) fail("writeSnapshot", path, "creating " + what);
-    if (!distributed) {
-      // HDF5 rejects a null buffer even for zero elements.
-      if (rows > 0 && H5Dwrite(set.get(), memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
-        fail("writeSnapshot", path, "writing " + what);
-      return;
-    }
-    // This rank's rows, element by element (rows are global ids, not a contiguous block), in one
-    // collective write; a rank with none selects nothing but takes part.
-    const hsize_t width = cols ? cols : 1;
-    std::vector<hsize_t> at;
-    at.reserve(rows * width * (cols ? 2 : 1));
-    for (hsize_t i = 0; i < rows; ++i)
-      for (hsize_t c = 0; c < width; ++c) {
-        at.push_back(static_cast<hsize_t>(distributed->row[i]));
-        if (cols) at.push_back(c);
-      }
-    const hsize_t count = rows * width;
-    Handle memory(H5Screate_simple(1, &count, nullptr), H5Sclose);
-    Handle dxpl(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
-    if (!memory.valid() || !dxpl.valid() || H5Pset_dxpl_mpio(dxpl.get(), H5FD_MPIO_COLLECTIVE) < 0 ||
-        (count > 0 ? H5Sselect_elements(space.get(), H5S_SELECT_SET, count, at.data())
-                   : H5Sselect_none(space.get())) < 0 ||
-        (count == 0 && H5Sselect_none(memory.get()) < 0))
-      fail("writeSnapshot", path, "selecting this rank's rows of " + what);
-    static const double none = 0.0;  // HDF5 rejects a null buffer even for zero elements
-    if (H5Dwrite(set.get(), memType, memory.get(), space.get(), dxpl.get(), count > 0 ? data : &none) < 0)
+    if (!writeRows(set.get(), memType, data, rows, cols, distributed ? distributed->row : nullptr))
       fail("writeSnapshot", path, "writing " + what);
   }
 
@@ -89,9 +64,8 @@ void writeFile(const std::string& tmpPath, const std::string& path, const Snapsh
       if (f.row[i] < 0 || static_cast<std::size_t>(f.row[i]) >= f.globalRows)
         fail("writeSnapshot", path, "row " + std::to_string(f.row[i]) + " of a particle is outside the " +
                                         std::to_string(f.globalRows) + " rows (global ids must be 0 .. N-1)");
-  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-  if (!fapl.valid() || (distributed && H5Pset_fapl_mpio(fapl.get(), f.comm, MPI_INFO_NULL) < 0))
-    fail("writeSnapshot", path, "setting file access properties");
+  Handle fapl = fileAccess(f.comm);
+  if (!fapl.valid()) fail("writeSnapshot", path, "setting file access properties");
   Handle file(H5Fcreate(tmpPath.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
   if (!file.valid()) fail("writeSnapshot", path, "creating temporary file '" + tmpPath + "'");
 
