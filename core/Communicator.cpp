@@ -27,10 +27,6 @@ double Communicator::max(double x) const {
   check(MPI_Allreduce(MPI_IN_PLACE, &x, 1, MPI_DOUBLE, MPI_MAX, comm_), "Allreduce");
   return x;
 }
-double Communicator::min(double x) const {
-  check(MPI_Allreduce(MPI_IN_PLACE, &x, 1, MPI_DOUBLE, MPI_MIN, comm_), "Allreduce");
-  return x;
-}
 long long Communicator::sum(long long x) const {
   check(MPI_Allreduce(MPI_IN_PLACE, &x, 1, MPI_LONG_LONG, MPI_SUM, comm_), "Allreduce");
   return x;
@@ -48,17 +44,7 @@ void Communicator::sum(long long* values, int n) const {
 void Communicator::max(double* values, int n) const {
   check(MPI_Allreduce(MPI_IN_PLACE, values, n, MPI_DOUBLE, MPI_MAX, comm_), "Allreduce");
 }
-bool Communicator::all(bool x) const {
-  int v = x ? 1 : 0;
-  check(MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_INT, MPI_MIN, comm_), "Allreduce");
-  return v == 1;
-}
 
-std::vector<long long> Communicator::gather(long long x) const {
-  std::vector<long long> all(size_);
-  check(MPI_Allgather(&x, 1, MPI_LONG_LONG, all.data(), 1, MPI_LONG_LONG, comm_), "Allgather");
-  return all;
-}
 
 std::vector<std::vector<char>> Communicator::exchange(const std::vector<std::vector<char>>& out) const {
   if (static_cast<int>(out.size()) != size_) throw std::logic_error("Communicator::exchange: one buffer per rank");
@@ -85,21 +71,6 @@ std::vector<std::vector<char>> Communicator::exchange(const std::vector<std::vec
   return in;
 }
 
-std::vector<std::vector<char>> Communicator::gatherToRoot(const std::vector<char>& buffer) const {
-  if (buffer.size() > static_cast<std::size_t>(1) << 30)
-    throw std::runtime_error("Communicator::gatherToRoot: more than 1 GiB from one rank");
-  const int mine = static_cast<int>(buffer.size());
-  std::vector<int> counts(size_), at(size_ + 1, 0);
-  check(MPI_Gather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_), "Gather");
-  for (int r = 0; r < size_; ++r) at[r + 1] = at[r] + (root() ? counts[r] : 0);
-  std::vector<char> all(root() ? at[size_] : 0);
-  check(MPI_Gatherv(buffer.data(), mine, MPI_BYTE, all.data(), counts.data(), at.data(), MPI_BYTE, 0, comm_),
-        "Gatherv");
-  std::vector<std::vector<char>> by;
-  if (root())
-    for (int r = 0; r < size_; ++r) by.emplace_back(all.begin() + at[r], all.begin() + at[r + 1]);
-  return by;
-}
 
 void Communicator::barrier() const { check(MPI_Barrier(comm_), "Barrier"); }
 

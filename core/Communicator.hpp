@@ -23,23 +23,16 @@ class Communicator {
 
   double sum(double x) const;
   double max(double x) const;
-  double min(double x) const;
   long long sum(long long x) const;
   long long max(long long x) const;
   // In place over n values.
   void sum(double* values, int n) const;
   void sum(long long* values, int n) const;
   void max(double* values, int n) const;
-  bool all(bool x) const;
-  // Every rank's value of x, by rank.
-  std::vector<long long> gather(long long x) const;
 
   // Sends out[r] to rank r (out has size() buffers; out[rank()] is delivered to itself) and
   // returns the buffer each rank sent here, by rank.
   std::vector<std::vector<char>> exchange(const std::vector<std::vector<char>>& out) const;
-
-  // Every rank's buffer, by rank, on rank 0 (empty elsewhere).
-  std::vector<std::vector<char>> gatherToRoot(const std::vector<char>& buffer) const;
 
   void barrier() const;
 

@@ -1,7 +1,6 @@
 #include "core/Halo.hpp"
 
 #include <algorithm>
-#include <numeric>
 #include <type_traits>
 
 namespace plunge {
@@ -88,6 +87,9 @@ typename Halo<Dim>::Counts Halo<Dim>::update(ParticleSet<Dim>& ps, const Partiti
   // 2. The halo: each owned particle goes, as a ghost, to every other rank owning a cell next to its own.
   std::vector<std::vector<int>> sendTo(nRanks);
   std::vector<Record<Dim>> ghosts;
+  neighbours_.clear();
+  send_.clear();
+  recvAt_.assign(1, 0);
   if (nRanks > 1) {
     std::vector<int> ranks;
     for (auto& b : out) b.clear();
@@ -99,9 +101,6 @@ typename Halo<Dim>::Counts Halo<Dim>::update(ParticleSet<Dim>& ps, const Partiti
       }
     }
     const auto in = comm_.exchange(out);
-    neighbours_.clear();
-    send_.clear();
-    recvAt_.assign(1, 0);
     for (int r = 0; r < nRanks; ++r) {
       if (sendTo[r].empty() && in[r].empty()) continue;
       neighbours_.push_back(r);
@@ -109,10 +108,6 @@ typename Halo<Dim>::Counts Halo<Dim>::update(ParticleSet<Dim>& ps, const Partiti
       unpack(in[r], ghosts);
       recvAt_.push_back(ghosts.size());
     }
-  } else {
-    neighbours_.clear();
-    send_.clear();
-    recvAt_.assign(1, 0);
   }
   counts.ghosts = ghosts.size();
 
@@ -136,36 +131,13 @@ typename Halo<Dim>::Counts Halo<Dim>::distribute(ParticleSet<Dim>& ps, const Par
 }
 
 template <int Dim>
-ParticleSet<Dim> gatherOwned(const ParticleSet<Dim>& ps, const Communicator& comm) {
-  std::vector<char> mine;
-  mine.reserve(ps.nOwned * sizeof(Record<Dim>));
-  for (std::size_t i = 0; i < ps.nOwned; ++i) append(mine, recordOf(ps, i));
-  std::vector<Record<Dim>> all;
-  for (const auto& from : comm.gatherToRoot(mine)) unpack(from, all);
-  std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.gid < b.gid; });
-  ParticleSet<Dim> out;
-  out.allocate(all.size());
-  for (std::size_t i = 0; i < all.size(); ++i) store(out, i, all[i]);
-  return out;
-}
-
-template <int Dim>
 void Halo<Dim>::refreshState(ParticleSet<Dim>& ps) const {
   refresh(ps.v.data(), Dim);
   refresh(ps.p.data());
   refresh(ps.rho.data());
 }
 
-template <int Dim>
-std::size_t Halo<Dim>::sent() const {
-  std::size_t n = 0;
-  for (const auto& s : send_) n += s.size();
-  return n;
-}
-
 template class Halo<2>;
 template class Halo<3>;
-template ParticleSet<2> gatherOwned<2>(const ParticleSet<2>&, const Communicator&);
-template ParticleSet<3> gatherOwned<3>(const ParticleSet<3>&, const Communicator&);
 
 }  // namespace plunge

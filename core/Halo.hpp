@@ -44,10 +44,6 @@ class Halo {
   void refreshPositions(ParticleSet<Dim>& ps) const { refresh(ps.x.data(), Dim); }
 
   std::size_t ghosts() const { return recvAt_.empty() ? 0 : recvAt_.back(); }
-  // The ranks this rank exchanges ghosts with.
-  const std::vector<int>& neighbours() const { return neighbours_; }
-  // Owned particles sent as ghosts, summed over the neighbours (a particle next to two ranks counts twice).
-  std::size_t sent() const;
 
  private:
   const Communicator& comm_;
@@ -80,9 +76,5 @@ void Halo<Dim>::refresh(T* values, int width) const {
   if (MPI_Waitall(2 * nNeighbours, requests.data(), MPI_STATUSES_IGNORE) != MPI_SUCCESS)
     throw std::runtime_error("Halo::refresh: MPI_Waitall failed");
 }
-
-// Collective: every rank's owned particles, in global-id order, on rank 0 (an empty set elsewhere).
-template <int Dim>
-ParticleSet<Dim> gatherOwned(const ParticleSet<Dim>& ps, const Communicator& comm);
 
 }  // namespace plunge

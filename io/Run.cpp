@@ -359,14 +359,13 @@ int run(const SceneInput& scene, const RunOptions& options) {
   long long fallbacks = 0;
   const auto wall0 = Clock::now();
   const StopOnSignal stop;
+  // The signal received, agreed on by the ranks so that all stop after the same step (collective).
+  auto agreedSignal = [&] {
+    return ranks.size() > 1 ? static_cast<int>(ranks.max(static_cast<long long>(stop.signal()))) : stop.signal();
+  };
   try {
-    // On several ranks the ranks agree on a signal, so that all stop after the same step.
     int signalled = 0;
-    auto stopped = [&] {
-      signalled = ranks.size() > 1 ? static_cast<int>(ranks.max(static_cast<long long>(stop.signal()))) : stop.signal();
-      return signalled != 0;
-    };
-    while (!sim.finished() && !stopped()) {
+    while (!sim.finished() && !(signalled = agreedSignal())) {
       const bool wasSettling = sim.settling();
       sim.step();
       const StepDiagnostics d = sim.diagnostics();
@@ -411,7 +410,7 @@ int run(const SceneInput& scene, const RunOptions& options) {
   }
   progress.update(sim.time(), sim.stepCount(), true);
   progress.finish();
-  const int stoppedBy = ranks.size() > 1 ? static_cast<int>(ranks.max(static_cast<long long>(stop.signal()))) : stop.signal();
+  const int stoppedBy = agreedSignal();
   if (!stoppedBy) writeParticles(dir, sim, fields, series);  // always the final state
   const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
 

@@ -216,6 +216,7 @@ Simulation<Dim>::Simulation(const ParameterList& scene) : scene_(scene) {
                                   " MPI ranks are not supported yet (issue 15); run this scene on one rank");
     rebalanceAbove_ = scene.sublist("Parallel").get<double>("Rebalance Imbalance");
     solidWork_ = scene.sublist("Parallel").get<double>("Solid Work");
+    preconditionerReuse_ = scene.sublist("Linear Solver").get<int>("Preconditioner Reuse");
     // Cells of kHaloReach supports: a particle and its neighbour may each move (kHaloReach - 1) / 2
     // supports from where the halo was made before it could miss a neighbour (checkHaloReach).
     partition_ = std::make_unique<Partition<Dim>>(domain_, kHaloReach * kernel_->supportRadius(), comm_);
@@ -262,11 +263,6 @@ long long Simulation<Dim>::count(ParticleKind kind) const {
 template <int Dim>
 long long Simulation<Dim>::count() const {
   return comm_.sum(static_cast<long long>(ps_.nOwned));
-}
-
-template <int Dim>
-ParticleSet<Dim> Simulation<Dim>::gathered() const {
-  return gatherOwned(ps_, comm_);
 }
 
 template <int Dim>
@@ -542,8 +538,7 @@ void Simulation<Dim>::checkHaloReach() {
   }
   double far[2] = {std::sqrt(moved2), std::sqrt(step2)};
   comm_.max(far, 2);
-  const int reuse = scene_.sublist("Linear Solver").get<int>("Preconditioner Reuse");
-  const bool setUpNext = reuse <= 1 || (step_ + 1) % reuse == 0;  // the next step's solve index
+  const bool setUpNext = preconditionerReuse_ <= 1 || (step_ + 1) % preconditionerReuse_ == 0;  // next solve index
   exchangeDue_ = far[0] > limit - 2.0 * far[1] || (setUpNext && far[0] > 0.25 * limit);
 }
 
@@ -582,7 +577,6 @@ StepDiagnostics Simulation<Dim>::diagnostics() const {
     comm_.max(maxima, 8);
     d.maxSpeed = maxima[0];
     t = StepTimings{maxima[1], maxima[2], maxima[3], maxima[4], maxima[5], maxima[6], maxima[7]};
-    d.imbalance = imbalance();
   }
   return d;
 }

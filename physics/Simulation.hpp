@@ -37,7 +37,6 @@ struct StepDiagnostics {
   double ppeResidual = 0, maxSpeed = 0, fluidKE = 0, fluidPE = 0, volume = 0;
   double bodyKE = 0, bodyPE = 0;  // all rigid bodies: translation + rotation, -M g . R
   StepTimings timings;  // each phase's largest time over the ranks
-  double imbalance = 1.0;  // largest owned particle count over the mean (distributed runs)
   std::string ppeFallback;  // non-empty: the PPE's first solver failed and the fallback solved it
 };
 
@@ -69,9 +68,6 @@ class Simulation {
   // This rank's particles: owned [0, nOwned), then ghosts.
   ParticleSet<Dim>& particles() { return ps_; }
   const ParticleSet<Dim>& particles() const { return ps_; }
-  // Collective: every rank's owned particles in global-id order on rank 0 (empty elsewhere), what
-  // the output writes, so that a file does not depend on the number of ranks.
-  ParticleSet<Dim> gathered() const;
   const Communicator& ranks() const { return comm_; }
   bool distributed() const { return comm_.size() > 1; }
   // The largest rank's work over the mean (1: balanced; Parallel/Solid Work).
@@ -119,6 +115,7 @@ class Simulation {
   std::unique_ptr<Halo<Dim>> halo_;
   double rebalanceAbove_ = 1.1;  // Parallel/Rebalance Imbalance
   double solidWork_ = 1.0;       // Parallel/Solid Work
+  int preconditionerReuse_ = 1;  // Linear Solver/Preconditioner Reuse: new halos are made at its set-ups
   std::uint64_t ordering_ = 0;  // StepContext::ordering
   // Migration and a new halo (and a new balance when it is lost): at the first step and whenever a
   // particle has moved far enough since the last (checkHaloReach); in between the ghosts' values are

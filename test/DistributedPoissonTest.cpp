@@ -65,12 +65,6 @@ Solution solve(double dx, const Teuchos::ParameterList& solverParams, const Comm
 
   PressureSolver solver(solverParams, comm);
   Solution s;
-  GlobalIdView ppeId("ppe id", ps.size());
-  const auto owned = comm.gather(static_cast<long long>(ps.nOwned));
-  long long first = 0;
-  for (int r = 0; r < comm.rank(); ++r) first += owned[r];
-  for (std::size_t a = 0; a < ps.nOwned; ++a) ppeId(a) = first + a;
-  halo.refresh(ppeId.data());
   solver.setCoordinates(ps.x.data(), Dim);
   s.report = solver.solve(sys, ps.gid, ps.p);
   s.p.assign(all.size(), 0.0);
