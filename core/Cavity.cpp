@@ -9,12 +9,14 @@
 namespace plunge {
 
 namespace {
+// Ordered so that the largest wins where particles of several kinds reach a cell (the measures
+// below tell only air, body and the rest apart): the cells combine over ranks by their maximum.
 enum Cell : std::uint8_t { Air = 0, Wet = 1, Wall = 2, Body = 3 };
 }
 
 template <int Dim>
 CavityMeasure<Dim> measureCavity(const ParticleSet<Dim>& ps, const CavitySettings<Dim>& s, const Vec<Dim>& bodyCentre,
-                                 double bodyRadius) {
+                                 double bodyRadius, const Communicator* ranks) {
   if (!(s.cell > 0.0) || !(s.wetRadius > 0.0)) throw std::invalid_argument("cavity: cell size and wet radius must be positive");
   constexpr int V = Dim - 1;  // the vertical axis
   std::array<long, Dim> n{}, stride{};
@@ -36,49 +38,57 @@ CavityMeasure<Dim> measureCavity(const ParticleSet<Dim>& ps, const CavitySetting
     const double edge = std::pow(ps.volume(a), 1.0 / Dim);
     return std::clamp((ps.x(a, V) - s.surfaceLevel) / edge + 0.5, 0.0, 1.0);
   };
-  // Stamp every particle's wet-radius ball (bodies last, so a body cell stays a body cell).
-  for (int pass = 0; pass < 2; ++pass)
-    for (std::size_t a = 0; a < ps.size(); ++a) {
-      const ParticleKind kind = ps.kindOf(a);
-      if ((kind == ParticleKind::Body) != (pass == 1)) continue;
-      const std::uint8_t value = kind == ParticleKind::Fluid ? Wet : kind == ParticleKind::Wall ? Wall : Body;
-      bool inside = true;
-      for (int d = 0; d < Dim; ++d) inside = inside && ps.x(a, d) >= s.lo[d] && ps.x(a, d) <= s.hi[d];
-      if (inside && kind == ParticleKind::Body && ps.body(a) == s.body) m.bodyBelow += ps.volume(a) * (1.0 - above(a));
-      if (kind == ParticleKind::Fluid) {
-        if (inside) {
-          m.raisedVolume += ps.volume(a) * above(a);
-          m.splash = std::max(m.splash, ps.x(a, V) - s.surfaceLevel);
-          double h2 = 0.0;
-          for (int d = 0; d < V; ++d) h2 += std::pow(ps.x(a, d) - bodyCentre[d], 2);
-          if (h2 < bodyRadius * bodyRadius) m.jet = std::max(m.jet, ps.x(a, V) - s.surfaceLevel);
-        }
-      }
-      std::array<long, Dim> first, last;
-      bool any = true;
-      for (int d = 0; d < Dim; ++d) {
-        first[d] = std::max(0L, static_cast<long>(std::floor((ps.x(a, d) - s.wetRadius - s.lo[d]) / s.cell)));
-        last[d] = std::min(n[d] - 1, static_cast<long>(std::floor((ps.x(a, d) + s.wetRadius - s.lo[d]) / s.cell)));
-        any = any && first[d] <= last[d];
-      }
-      if (!any) continue;
-      std::array<long, Dim> i = first;
-      while (true) {
-        long cell = 0;
-        double d2 = 0.0;
-        for (int d = 0; d < Dim; ++d) {
-          cell += i[d] * stride[d];
-          d2 += std::pow(s.lo[d] + (i[d] + 0.5) * s.cell - ps.x(a, d), 2);
-        }
-        if (d2 <= r2 && (value == Body || grid[cell] == Air)) grid[cell] = value;
-        int d = 0;
-        for (; d < Dim; ++d) {  // the next cell of the box first..last
-          if (++i[d] <= last[d]) break;
-          i[d] = first[d];
-        }
-        if (d == Dim) break;
+  // Stamp every owned particle's wet-radius ball: a cell takes the largest kind that reaches it.
+  for (std::size_t a = 0; a < ps.nOwned; ++a) {
+    const ParticleKind kind = ps.kindOf(a);
+    const std::uint8_t value = kind == ParticleKind::Fluid ? Wet : kind == ParticleKind::Wall ? Wall : Body;
+    bool inside = true;
+    for (int d = 0; d < Dim; ++d) inside = inside && ps.x(a, d) >= s.lo[d] && ps.x(a, d) <= s.hi[d];
+    if (inside && kind == ParticleKind::Body && ps.body(a) == s.body) m.bodyBelow += ps.volume(a) * (1.0 - above(a));
+    if (kind == ParticleKind::Fluid) {
+      if (inside) {
+        m.raisedVolume += ps.volume(a) * above(a);
+        m.splash = std::max(m.splash, ps.x(a, V) - s.surfaceLevel);
+        double h2 = 0.0;
+        for (int d = 0; d < V; ++d) h2 += std::pow(ps.x(a, d) - bodyCentre[d], 2);
+        if (h2 < bodyRadius * bodyRadius) m.jet = std::max(m.jet, ps.x(a, V) - s.surfaceLevel);
       }
     }
+    std::array<long, Dim> first, last;
+    bool any = true;
+    for (int d = 0; d < Dim; ++d) {
+      first[d] = std::max(0L, static_cast<long>(std::floor((ps.x(a, d) - s.wetRadius - s.lo[d]) / s.cell)));
+      last[d] = std::min(n[d] - 1, static_cast<long>(std::floor((ps.x(a, d) + s.wetRadius - s.lo[d]) / s.cell)));
+      any = any && first[d] <= last[d];
+    }
+    if (!any) continue;
+    std::array<long, Dim> i = first;
+    while (true) {
+      long cell = 0;
+      double d2 = 0.0;
+      for (int d = 0; d < Dim; ++d) {
+        cell += i[d] * stride[d];
+        d2 += std::pow(s.lo[d] + (i[d] + 0.5) * s.cell - ps.x(a, d), 2);
+      }
+      if (d2 <= r2) grid[cell] = std::max(grid[cell], value);
+      int d = 0;
+      for (; d < Dim; ++d) {  // the next cell of the box first..last
+        if (++i[d] <= last[d]) break;
+        i[d] = first[d];
+      }
+      if (d == Dim) break;
+    }
+  }
+  if (ranks && ranks->size() > 1) {
+    ranks->max(grid.data(), total);
+    double sums[2] = {m.raisedVolume, m.bodyBelow}, highest[2] = {m.splash, m.jet};
+    ranks->sum(sums, 2);
+    ranks->max(highest, 2);
+    m.raisedVolume = sums[0];
+    m.bodyBelow = sums[1];
+    m.splash = highest[0];
+    m.jet = highest[1];
+  }
   // Connected components of the air cells (face neighbours), breadth first.
   std::vector<int> label(total, -1);
   std::vector<long> queue;  // the cells of the component being labelled
@@ -173,7 +183,9 @@ CavityMeasure<Dim> measureCavity(const ParticleSet<Dim>& ps, const CavitySetting
   return m;
 }
 
-template CavityMeasure<2> measureCavity<2>(const ParticleSet<2>&, const CavitySettings<2>&, const Vec<2>&, double);
-template CavityMeasure<3> measureCavity<3>(const ParticleSet<3>&, const CavitySettings<3>&, const Vec<3>&, double);
+template CavityMeasure<2> measureCavity<2>(const ParticleSet<2>&, const CavitySettings<2>&, const Vec<2>&, double,
+                                           const Communicator*);
+template CavityMeasure<3> measureCavity<3>(const ParticleSet<3>&, const CavitySettings<3>&, const Vec<3>&, double,
+                                           const Communicator*);
 
 }  // namespace plunge

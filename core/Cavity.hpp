@@ -30,6 +30,7 @@
 // Areas in 2D, volumes in 3D (per metre of depth in 2D). The vertical axis is the last one.
 #pragma once
 
+#include "core/Communicator.hpp"
 #include "core/Particles.hpp"
 #include "core/Types.hpp"
 
@@ -66,9 +67,11 @@ struct CavityMeasure {
 };
 
 // bodyCentre/bodyRadius: the measured body's centre of mass and the radius of a ball around it
-// that holds it (for the jet column).
+// that holds it (for the jet column). `ranks`: the particles are spread over them (null: one); every
+// rank stamps the cells its owned particles reach, the cells and sums are combined over the ranks,
+// and every rank returns the same measure (a collective call).
 template <int Dim>
 CavityMeasure<Dim> measureCavity(const ParticleSet<Dim>& ps, const CavitySettings<Dim>& s, const Vec<Dim>& bodyCentre,
-                                 double bodyRadius);
+                                 double bodyRadius, const Communicator* ranks = nullptr);
 
 }  // namespace plunge

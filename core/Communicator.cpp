@@ -1,5 +1,6 @@
 #include "core/Communicator.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -43,6 +44,13 @@ void Communicator::sum(long long* values, int n) const {
 }
 void Communicator::max(double* values, int n) const {
   check(MPI_Allreduce(MPI_IN_PLACE, values, n, MPI_DOUBLE, MPI_MAX, comm_), "Allreduce");
+}
+void Communicator::max(unsigned char* values, long n) const {
+  constexpr long kChunk = 1L << 30;  // MPI counts are ints
+  for (long at = 0; at < n; at += kChunk)
+    check(MPI_Allreduce(MPI_IN_PLACE, values + at, static_cast<int>(std::min(kChunk, n - at)), MPI_UNSIGNED_CHAR,
+                        MPI_MAX, comm_),
+          "Allreduce");
 }
 
 

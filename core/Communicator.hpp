@@ -29,6 +29,7 @@ class Communicator {
   void sum(double* values, int n) const;
   void sum(long long* values, int n) const;
   void max(double* values, int n) const;
+  void max(unsigned char* values, long n) const;
 
   // Sends out[r] to rank r (out has size() buffers; out[rank()] is delivered to itself) and
   // returns the buffer each rank sent here, by rank.

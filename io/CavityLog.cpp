@@ -47,7 +47,7 @@ void CavityLog<Dim>::writeRow(std::ostream& csv, const Simulation<Dim>& sim) con
   const auto& body = sim.bodies()[settings_.body];
   Vec<Dim> centre;
   for (int d = 0; d < Dim; ++d) centre[d] = body.X[d];
-  const auto m = measureCavity<Dim>(sim.particles(), settings_, centre, body.reach());
+  const auto m = measureCavity<Dim>(sim.particles(), settings_, centre, body.reach(), &sim.ranks());
   csv << sim.stepCount() << ',' << sim.time() << ',' << m.openVolume << ',' << (m.connected ? 1 : 0) << ','
       << m.attachedVolume;
   for (int d = 0; d < 3; ++d) csv << ',' << (d < Dim && m.attachedVolume > 0 ? m.sealPoint[d] : 0.0);

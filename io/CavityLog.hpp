@@ -21,7 +21,8 @@ class CavityLog {
   CavityLog(const Teuchos::ParameterList& scene, const Simulation<Dim>& sim);
   bool due(long long step) const { return every_ > 0 && step % every_ == 0; }
   static const char* header();
-  // Measures the cavity of the simulation's current state and writes its row.
+  // Measures the cavity of the simulation's current state and writes its row (collective: every
+  // rank calls it; rank 0's `csv` is the open one).
   void writeRow(std::ostream& csv, const Simulation<Dim>& sim) const;
 
  private:

@@ -55,16 +55,19 @@ struct Writer {
   hsize_t fileRows = 0;
   bool writesShared = true;  // this rank writes the datasets every rank holds the same (the scene)
 
-  // cols == 0: 1-D dataset of `rows`; otherwise rows x cols.
+  // cols == 0: 1-D dataset of `rows`; otherwise rows x cols. `shared`: the rows every rank holds
+  // the same (the bodies' state), written whole by one rank.
   void dataset(hid_t where, const char* name, hid_t fileType, hid_t memType, const void* data,
-               hsize_t rows, hsize_t cols) const {
+               hsize_t rows, hsize_t cols, bool shared = false) const {
     const std::string what = std::string("dataset '") + name + "'";
-    const hsize_t dims[2] = {row ? fileRows : rows, cols};
+    const hsize_t dims[2] = {row && !shared ? fileRows : rows, cols};
     Handle space(H5Screate_simple(cols ? 2 : 1, dims, nullptr), H5Sclose);
     if (!space.valid()) fail("writeCheckpoint", path, "creating dataspace of " + what);
     Handle set(H5Dcreate2(where, name, fileType, space.get(), H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose);
     if (!set.valid()) fail("writeCheckpoint", path, "creating " + what);
-    if (!writeRows(set.get(), memType, data, rows, cols, row)) fail("writeCheckpoint", path, "writing " + what);
+    const bool written = shared ? !writesShared || writeRows(set.get(), memType, data, rows, cols, nullptr)
+                                : writeRows(set.get(), memType, data, rows, cols, row);
+    if (!written) fail("writeCheckpoint", path, "writing " + what);
   }
 
   void text(hid_t where, const char* name, const std::string& value) const {
@@ -99,8 +102,6 @@ void writeFile(const std::string& tmpPath, const std::string& path, const Simula
       H5Pset_fill_time(dcpl.get(), H5D_FILL_TIME_NEVER) < 0)
     fail("writeCheckpoint", path, "setting dataset properties");
   const bool distributed = sim.distributed();
-  if (distributed && !sim.bodies().empty())
-    throw std::logic_error("writeCheckpoint: rigid bodies in a distributed run");  // refused at set-up
   Handle fapl = fileAccess(distributed ? sim.ranks().comm() : MPI_COMM_NULL);
   if (!fapl.valid()) fail("writeCheckpoint", path, "setting file access properties");
   Handle file(H5Fcreate(tmpPath.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
@@ -145,7 +146,8 @@ void writeFile(const std::string& tmpPath, const std::string& path, const Simula
     Handle bg(H5Gcreate2(root, "bodies", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     if (!bg.valid()) fail("writeCheckpoint", path, "creating group '/bodies'");
     const std::vector<double> state = bodyState(bodies);
-    w.dataset(bg.get(), "state", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, state.data(), bodies.size(), kBodyStateColumns);
+    w.dataset(bg.get(), "state", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, state.data(), bodies.size(), kBodyStateColumns,
+              true);
   }
 
   if (file.close() < 0) fail("writeCheckpoint", path, "closing temporary file '" + tmpPath + "'");

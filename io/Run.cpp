@@ -297,7 +297,13 @@ int run(const SceneInput& scene, const RunOptions& options) {
   std::cout << "modules:";
   for (const auto& m : sim.composedModules()) std::cout << " [" << m << "]";
   std::cout << "\npressure solver: " << sim.solverDescription() << "\n";
-  for (std::size_t i = 0; i < sim.bodies().size(); ++i) std::cout << describe(sim.bodies()[i]) << "\n";
+  for (std::size_t i = 0; i < sim.bodies().size(); ++i) {
+    std::cout << describe(sim.bodies()[i]);
+    if (ranks.size() > 1)  // its force and torque are summed over these ranks
+      std::cout << "; owned by " << ranks.sum(static_cast<long long>(sim.bodies().ownedMembers(i) > 0)) << " of "
+                << ranks.size() << " ranks";
+    std::cout << "\n";
+  }
   std::cout << "output: " << dir.string() << "\n";
   const bool restart = !options.restartFile.empty();
   if (restart) {
@@ -315,11 +321,9 @@ int run(const SceneInput& scene, const RunOptions& options) {
     if (!restart) writeBodyRows(bodiesCsv, sim);  // step 0: the bodies as the scene places them
   }
   const CavityLog<Dim> cavity(p, sim);
-  if (ranks.size() > 1 && cavity.due(0))
-    throw InputError("Output/Cavity on several MPI ranks is not supported yet (issue 15): set Every Steps = 0 "
-                     "or run on one rank");
+  const bool logCavity = cavity.due(0);
   std::ofstream cavityCsv;
-  if (cavity.due(0)) {
+  if (logCavity) {
     cavityCsv = openStepCsv(dir / "cavity.csv", CavityLog<Dim>::header(), restart, sim.stepCount());
     cavityCsv << std::setprecision(10);
     if (!restart) cavity.writeRow(cavityCsv, sim);
@@ -376,7 +380,7 @@ int run(const SceneInput& scene, const RunOptions& options) {
           << d.timings.other << ',' << d.bodyKE << ',' << d.bodyPE << ',' << d.fluidKE + d.fluidPE + d.bodyKE + d.bodyPE
           << '\n';
       if (bodiesCsv.is_open()) writeBodyRows(bodiesCsv, sim);
-      if (cavityCsv.is_open() && cavity.due(sim.stepCount())) cavity.writeRow(cavityCsv, sim);
+      if (logCavity && cavity.due(sim.stepCount())) cavity.writeRow(cavityCsv, sim);
       total += d.timings;
       iterSum += d.ppeIterations;
       iterMax = std::max(iterMax, d.ppeIterations);

@@ -117,6 +117,7 @@ struct ModuleSetup {
   KernelType kernelType;
   Lattice lattice;  // the lattice the particles started on (Geometry/Lattice)
   double startTime;  // the clock at the first step: -Settling Time when the scene settles first
+  const Communicator& ranks;  // the ranks the run is spread over (the pressure solve's)
   // The scene's kernel (Kernel/Type at smoothing length h).
   template <int Dim>
   Kernel<Dim> kernel() const { return Kernel<Dim>(kernelType, h); }

@@ -5,7 +5,6 @@
 #include <Teuchos_Array.hpp>
 
 #include <cmath>
-#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -177,7 +176,7 @@ std::string describe(const RigidBody<Dim>& b) {
   const double rho = b.spec.density, exactMass = rho * b.spec.shape.measure();
   const auto J = b.spec.shape.secondMoments();
   std::ostringstream s;
-  s << "body '" << b.spec.name << "': " << b.end - b.begin << " particles ("
+  s << "body '" << b.spec.name << "': " << b.local.size() << " particles ("
     << (b.spec.layout == BodyLayout::Lattice ? "Lattice" : "Conforming") << "), mass " << b.mass << " kg"
     << (Dim == 2 ? "/m" : "") << " (shape " << exactMass << ", " << std::showpos << 100.0 * (b.mass / exactMass - 1.0)
     << std::noshowpos << " %), centre of mass " << std::sqrt(dot<3>(b.shapeFromCom, b.shapeFromCom))
@@ -203,24 +202,24 @@ double RigidBody<Dim>::potentialEnergy(const Vec<Dim>& g) const {
 
 template <int Dim>
 RigidBodies<Dim>::RigidBodies(std::vector<BodySpec<Dim>> specs, const ParticleSet<Dim>& ps, double dx,
-                              const Vec<Dim>& gravity)
-    : contactDistance_(dx), gravity_(gravity) {
+                              const Vec<Dim>& gravity, const Communicator* ranks)
+    : ranks_(ranks), contactDistance_(dx), gravity_(gravity) {
+  bodies_.resize(specs.size());
+  index(ps);
   for (std::size_t i = 0; i < specs.size(); ++i) {
-    RigidBody<Dim> b;
+    RigidBody<Dim>& b = bodies_[i];
     b.spec = specs[i];
-    b.begin = ps.size();
-    b.end = 0;
-    for (std::size_t k = 0; k < ps.size(); ++k)
-      if (ps.kindOf(k) == ParticleKind::Body && ps.body(k) == static_cast<int>(i)) {
-        b.begin = std::min(b.begin, k);
-        b.end = k + 1;
-      }
-    if (b.end == 0) throw std::invalid_argument("Geometry/Blocks/" + b.spec.name + ": the body has no particles");
+    const auto& m = members_[i];
+    if (m.empty()) throw std::invalid_argument("Geometry/Blocks/" + b.spec.name + ": the body has no particles");
+    b.firstGid = ps.gid(m.front());
+    for (std::size_t j = 0; j < m.size(); ++j)
+      if (ps.gid(m[j]) != b.firstGid + static_cast<GlobalId>(j))
+        throw std::logic_error("RigidBodies: the particles of body '" + b.spec.name + "' have no consecutive global ids");
     // Centre of mass and inertia of the particles, each a cell of its volume (uniform density):
     // I = sum m (|r|^2 1 - r r^T) + the cells' own m V^(2/Dim) / 6 (exact for full square cells).
     double volume = 0.0;
     Vec3 com{};
-    for (std::size_t k = b.begin; k < b.end; ++k) {
+    for (std::size_t k : m) {
       volume += ps.volume(k);
       for (int d = 0; d < Dim; ++d) com[d] += ps.volume(k) * ps.x(k, d);
     }
@@ -231,7 +230,7 @@ RigidBodies<Dim>::RigidBodies(std::vector<BodySpec<Dim>> specs, const ParticleSe
     b.V = b.spec.velocity;
     b.Omega = b.spec.angularVelocity;
     const Mat3 Rt = transpose(b.rotation());
-    for (std::size_t k = b.begin; k < b.end; ++k) {
+    for (std::size_t k : m) {
       Vec3 r{};
       for (int d = 0; d < Dim; ++d) r[d] = ps.x(k, d) - com[d];
       const Vec3 l = Rt * r;
@@ -259,14 +258,27 @@ RigidBodies<Dim>::RigidBodies(std::vector<BodySpec<Dim>> specs, const ParticleSe
       for (int d = 0; d < 3; ++d) b.spec.velocity[d] *= scale;
       b.V = b.spec.velocity;
     }
-    bodies_.push_back(std::move(b));
+  }
+}
+
+template <int Dim>
+void RigidBodies<Dim>::index(const ParticleSet<Dim>& ps) {
+  members_.assign(bodies_.size(), {});
+  ownedMembers_.assign(bodies_.size(), 0);
+  for (std::size_t k = 0; k < ps.size(); ++k) {
+    if (ps.kindOf(k) != ParticleKind::Body) continue;
+    const int i = ps.body(k);
+    if (i < 0 || i >= static_cast<int>(bodies_.size()))
+      throw std::logic_error("RigidBodies: particle " + std::to_string(k) + " belongs to no body of the scene");
+    members_[i].push_back(k);
+    if (k < ps.nOwned) ++ownedMembers_[i];
   }
 }
 
 template <int Dim>
 Vec<Dim> RigidBodies<Dim>::shapeFramePosition(std::size_t k, const ParticleSet<Dim>& ps) const {
   const auto& b = bodies_[ps.body(k)];
-  return from3<Dim>(add(b.local[k - b.begin], b.shapeFromCom));
+  return from3<Dim>(add(b.offset(ps, k), b.shapeFromCom));
 }
 
 template <int Dim>
@@ -275,10 +287,12 @@ double RigidBodies<Dim>::viscosityFactor(const ParticleSet<Dim>& ps, int b) cons
 }
 
 template <int Dim>
-void RigidBodies<Dim>::place(ParticleSet<Dim>& ps, const RigidBody<Dim>& b, const VectorView<Dim>* v0) const {
+void RigidBodies<Dim>::place(ParticleSet<Dim>& ps, std::size_t i, const RigidBody<Dim>& b,
+                             const VectorView<Dim>* v0) const {
+  // Every copy, ghosts too: each rank places them from the same state.
   const Mat3 R = b.rotation();
-  for (std::size_t k = b.begin; k < b.end; ++k) {
-    const Vec3 r = R * b.local[k - b.begin];
+  for (std::size_t k : members_[i]) {
+    const Vec3 r = R * b.offset(ps, k);
     const Vec3 u = add(b.V, cross(b.Omega, r));
     for (int d = 0; d < Dim; ++d) {
       ps.x(k, d) = b.X[d] + r[d];
@@ -306,42 +320,56 @@ double RigidBodies<Dim>::rotationalAddedInertia(const RigidBody<Dim>& b) const {
 template <int Dim>
 void RigidBodies<Dim>::predict(ParticleSet<Dim>& ps, VectorView<Dim> v0, double dt, bool settling) {
   saved_ = bodies_;
-  for (auto& b : bodies_) {
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    auto& b = bodies_[i];
     if (held(b, settling)) {
       // Settling: the body is a fixed solid; its state waits for t = 0.
       RigidBody<Dim> still = b;
       still.V = still.Omega = Vec3{};
-      place(ps, still, &v0);
+      place(ps, i, still, &v0);
       continue;
     }
     b.X = add(b.X, b.V, dt);
     b.q = (Quaternion::rotationVector({dt * b.Omega[0], dt * b.Omega[1], dt * b.Omega[2]}) * b.q).normalised();
-    place(ps, b, &v0);
+    place(ps, i, b, &v0);
   }
 }
 
 template <int Dim>
 void RigidBodies<Dim>::predictVelocity(ParticleSet<Dim>& ps, const Vec<Dim>& bodyAcceleration, double dt,
                                        bool settling) const {
-  for (const auto& b : bodies_) {
-    if (held(b, settling)) continue;
-    for (std::size_t k = b.begin; k < b.end; ++k)
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    if (held(bodies_[i], settling)) continue;
+    for (std::size_t k : members_[i])
       for (int d = 0; d < Dim; ++d) ps.v(k, d) += dt * bodyAcceleration[d];
   }
 }
 
 template <int Dim>
-void RigidBodies<Dim>::sumLoads(const ParticleSet<Dim>& ps, const VectorView<Dim>& solidForce,
-                                RigidBody<Dim>& b) const {
-  b.force = b.torque = Vec3{};
-  for (std::size_t k = b.begin; k < b.end; ++k) {
-    Vec3 f{}, r{};
-    for (int d = 0; d < Dim; ++d) {
-      f[d] = solidForce(k, d);
-      r[d] = ps.x(k, d) - b.X[d];
+void RigidBodies<Dim>::sumLoads(const ParticleSet<Dim>& ps, const VectorView<Dim>& solidForce) {
+  // The modules write the fluid's force on the owned body particles (their neighbourhoods are
+  // whole): each rank sums its owned ones.
+  std::vector<double> loads(6 * bodies_.size(), 0.0);
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    const auto& b = bodies_[i];
+    Vec3 force{}, torque{};
+    for (std::size_t j = 0; j < ownedMembers_[i]; ++j) {
+      const std::size_t k = members_[i][j];
+      Vec3 f{}, r{};
+      for (int d = 0; d < Dim; ++d) {
+        f[d] = solidForce(k, d);
+        r[d] = ps.x(k, d) - b.X[d];
+      }
+      force = add(force, f);
+      torque = add(torque, cross(r, f));
     }
-    b.force = add(b.force, f);
-    b.torque = add(b.torque, cross(r, f));
+    std::copy(force.begin(), force.end(), &loads[6 * i]);
+    std::copy(torque.begin(), torque.end(), &loads[6 * i + 3]);
+  }
+  sumOverRanks(loads.data(), loads.size());
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    std::copy(&loads[6 * i], &loads[6 * i + 3], bodies_[i].force.begin());
+    std::copy(&loads[6 * i + 3], &loads[6 * i + 6], bodies_[i].torque.begin());
   }
 }
 
@@ -358,10 +386,10 @@ void RigidBodies<Dim>::advance(RigidBody<Dim>& b, const Vec3& accel, const Vec3&
 template <int Dim>
 void RigidBodies<Dim>::correct(ParticleSet<Dim>& ps, const Neighbourhood<Dim>& nb, const VectorView<Dim>& solidForce,
                                const Vec<Dim>& bodyAcceleration, double dt, bool settling) {
+  sumLoads(ps, solidForce);  // pressure + viscous, at the predicted pose
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     auto& b = bodies_[i];
     const auto& n = saved_[i];
-    sumLoads(ps, solidForce, b);  // pressure + viscous, at the predicted pose
     const Mat3 I = b.inertiaWorld(), Iinv = inverseInertia(I);
     // Added-mass stabilisation of the fluid's part of the acceleration, F / M and I^-1 tau:
     // (M + m~) A^{n+1} = F + m~ A^n with m~ = c max(0, rho_fluid V - M), c times the mass of water
@@ -395,40 +423,49 @@ void RigidBodies<Dim>::correct(ParticleSet<Dim>& ps, const Neighbourhood<Dim>& n
     const Vec3 turn = {0.5 * dt * (n.Omega[0] + b.Omega[0]), 0.5 * dt * (n.Omega[1] + b.Omega[1]),
                        0.5 * dt * (n.Omega[2] + b.Omega[2])};
     b.q = (Quaternion::rotationVector(turn) * n.q).normalised();
-    place(ps, b, nullptr);
+    place(ps, i, b, nullptr);
   }
 }
 
 template <int Dim>
 void RigidBodies<Dim>::contact(const ParticleSet<Dim>& ps, const Neighbourhood<Dim>& nb, bool settling) {
-  struct Patch {
-    Vec3 normal{}, point{};
-    double weight = 0.0;
-  };
+  // The contact patch of body i with solid o (o = 0 the walls, else body o - 1): the sums over its
+  // owned particles' contacts of w n, w x and w (w = d0 - r), then over the ranks. They depend on
+  // the positions only, so every patch is found before any impulse changes a velocity.
+  const std::size_t nBodies = bodies_.size(), solids = nBodies + 1, kPatch = 7;
+  std::vector<double> patches(nBodies * solids * kPatch, 0.0);
   const double d0 = contactDistance_;
-  for (std::size_t i = 0; i < bodies_.size(); ++i) {
-    auto& b = bodies_[i];
-    if (b.spec.motion == BodyMotion::Prescribed || held(b, settling)) continue;
-    std::map<int, Patch> patches;  // by the other solid: -1 walls, else the body index
-    for (std::size_t k = b.begin; k < b.end; ++k)
+  auto moves = [&](const RigidBody<Dim>& b) { return b.spec.motion != BodyMotion::Prescribed && !held(b, settling); };
+  for (std::size_t i = 0; i < nBodies; ++i) {
+    if (!moves(bodies_[i])) continue;
+    for (std::size_t j = 0; j < ownedMembers_[i]; ++j) {
+      const std::size_t k = members_[i][j];
       nb.forEachNeighbour(k, [&](int c, const Vec<Dim>& rkc, double r, const Vec<Dim>&) {
         const ParticleKind kc = ps.kindOf(c);
         if (r >= d0 || r <= 0.0 || kc == ParticleKind::Fluid) return;
         const int other = kc == ParticleKind::Wall ? -1 : ps.body(c);
         if (other == static_cast<int>(i)) return;
-        Patch& p = patches[other];
+        double* p = &patches[(i * solids + other + 1) * kPatch];
         const double w = d0 - r;
         for (int d = 0; d < Dim; ++d) {
-          p.normal[d] += w * rkc[d] / r;  // from the other solid towards this body
-          p.point[d] += w * ps.x(k, d);
+          p[d] += w * rkc[d] / r;  // from the other solid towards this body
+          p[3 + d] += w * ps.x(k, d);
         }
-        p.weight += w;
+        p[6] += w;
       });
-    for (auto& [other, p] : patches) {
-      const double len = std::sqrt(dot<3>(p.normal, p.normal));
-      if (len == 0.0) continue;
-      const Vec3 n = {p.normal[0] / len, p.normal[1] / len, p.normal[2] / len};
-      const Vec3 x = {p.point[0] / p.weight, p.point[1] / p.weight, p.point[2] / p.weight};
+    }
+  }
+  sumOverRanks(patches.data(), patches.size());
+  for (std::size_t i = 0; i < nBodies; ++i) {
+    auto& b = bodies_[i];
+    if (!moves(b)) continue;
+    for (std::size_t s = 0; s < solids; ++s) {
+      const double* p = &patches[(i * solids + s) * kPatch];
+      const int other = static_cast<int>(s) - 1;
+      const double len = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+      if (p[6] == 0.0 || len == 0.0) continue;
+      const Vec3 n = {p[0] / len, p[1] / len, p[2] / len};
+      const Vec3 x = {p[3] / p[6], p[4] / p[6], p[5] / p[6]};
       RigidBody<Dim>* o = other >= 0 && bodies_[other].spec.motion == BodyMotion::Free && !held(bodies_[other], settling)
                               ? &bodies_[other]
                               : nullptr;
@@ -442,11 +479,11 @@ void RigidBodies<Dim>::contact(const ParticleSet<Dim>& ps, const Neighbourhood<D
         return 1.0 / body.mass + dot<3>(rn, inverseInertia(body.inertiaWorld()) * rn);
       };
       const double J = -(1.0 + restitution_) * vn / (invMass(b) + (o ? invMass(*o) : 0.0));
-      auto kick = [&](RigidBody<Dim>& body, double s) {
-        const Vec3 dv = {s * J * n[0] / body.mass, s * J * n[1] / body.mass, s * J * n[2] / body.mass};
-        const Vec3 dw = inverseInertia(body.inertiaWorld()) * cross(sub(x, body.X), {s * J * n[0], s * J * n[1], s * J * n[2]});
+      auto kick = [&](RigidBody<Dim>& body, double sign) {
+        const Vec3 impulse = {sign * J * n[0], sign * J * n[1], sign * J * n[2]};
+        const Vec3 dw = inverseInertia(body.inertiaWorld()) * cross(sub(x, body.X), impulse);
         for (int d = 0; d < 3; ++d) {
-          if (!body.spec.fixed[d]) body.V[d] += dv[d];
+          if (!body.spec.fixed[d]) body.V[d] += impulse[d] / body.mass;
           if (!body.spec.fixed[3 + d]) body.Omega[d] += dw[d];
         }
       };
@@ -464,13 +501,14 @@ void RigidBodies<Dim>::startSettling() {
 
 template <int Dim>
 void RigidBodies<Dim>::settle(ParticleSet<Dim>& ps, double factor, bool atRest) {
-  for (auto& b : bodies_) {
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    auto& b = bodies_[i];
     if (!b.spec.settlesWithPool) continue;
     for (int d = 0; d < 3; ++d) {
       b.V[d] = atRest ? b.spec.velocity[d] : factor * b.V[d];
       b.Omega[d] = atRest ? b.spec.angularVelocity[d] : factor * b.Omega[d];
     }
-    place(ps, b, nullptr);
+    place(ps, i, b, nullptr);
   }
 }
 
@@ -478,7 +516,7 @@ template <int Dim>
 void RigidBodies<Dim>::restore(ParticleSet<Dim>& ps) {
   if (saved_.size() != bodies_.size()) return;
   bodies_ = saved_;
-  for (const auto& b : bodies_) place(ps, b, nullptr);
+  place(ps);
 }
 
 template <int Dim>
@@ -532,10 +570,12 @@ void RigidBodies<Dim>::checkNoFluidInside(const ParticleSet<Dim>& ps) const {
 
 template <int Dim>
 void RigidBodies<Dim>::measureProbes(const ParticleSet<Dim>& ps, const Kernel<Dim>& kernel) {
+  // Per probe the sums of V W and V W p over this rank's owned fluid, then over the ranks.
   const double R = kernel.supportRadius();
-  for (auto& b : bodies_)
-    for (std::size_t j = 0; j < b.spec.probes.size(); ++j) {
-      const Vec3 P = b.worldPoint(b.spec.probes[j]);
+  std::vector<double> sums;
+  for (const auto& b : bodies_)
+    for (const auto& probe : b.spec.probes) {
+      const Vec3 P = b.worldPoint(probe);
       double w = 0.0, s = 0.0;
       for (std::size_t a = 0; a < ps.nOwned; ++a) {
         if (ps.kindOf(a) != ParticleKind::Fluid) continue;
@@ -546,8 +586,14 @@ void RigidBodies<Dim>::measureProbes(const ParticleSet<Dim>& ps, const Kernel<Di
         w += vw;
         s += vw * ps.p(a);
       }
-      // A probe with (almost) no fluid around it is in the air: ambient pressure.
-      b.probePressure[j] = w > 0.1 ? s / w : 0.0;
+      sums.insert(sums.end(), {w, s});
+    }
+  sumOverRanks(sums.data(), sums.size());
+  std::size_t at = 0;
+  for (auto& b : bodies_)
+    for (double& p : b.probePressure) {
+      const double w = sums[at++], s = sums[at++];
+      p = w > 0.1 ? s / w : 0.0;  // a probe with (almost) no fluid around it is in the air: ambient
     }
 }
 

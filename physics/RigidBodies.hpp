@@ -18,8 +18,15 @@
 // pressure m_a g that kicked a released floating cylinder upwards at 0.6 g dt (measured).
 // Orientation is a quaternion and inertia a tensor (core/RigidMotion.hpp): a 2D body is the z
 // rotation of the same code. Contact with walls and other bodies: an inelastic impulse (below).
+//
+// On several MPI ranks a body's particles are spread over them: each rank holds the copies it owns
+// and its ghosts (members(), rebuilt by index() after every exchange) and finds a particle's
+// body-frame offset by its global id. Every rank holds the whole body state; the loads, contact
+// patches and probe sums each rank gets from its owned particles are summed over the ranks before
+// they are used, so every rank moves every body identically.
 #pragma once
 
+#include "core/Communicator.hpp"
 #include "core/Lattice.hpp"
 #include "core/Particles.hpp"
 #include "core/RigidMotion.hpp"
@@ -73,8 +80,8 @@ std::vector<BodySpec<Dim>> bodySpecs(const Teuchos::ParameterList& scene);
 template <int Dim>
 struct RigidBody {
   BodySpec<Dim> spec;
-  std::size_t begin = 0, end = 0;  // its particles in the ParticleSet
-  std::vector<Vec3> local;         // body-frame offsets of its particles from the centre of mass
+  GlobalId firstGid = 0;           // its particles are the global ids firstGid + [0, local.size())
+  std::vector<Vec3> local;         // body-frame offsets of its particles from the centre of mass, by id
   Vec3 shapeFromCom{};             // the centre of mass in the shape's frame (0 for symmetric layouts)
   double mass = 0.0;               // from the particles: density x their volume
   Mat3 inertia{};                  // body frame, about the centre of mass (2D: only zz)
@@ -87,6 +94,8 @@ struct RigidBody {
   std::vector<double> probePressure;
 
   Mat3 rotation() const { return q.matrix(); }
+  // Body-frame offset from the centre of mass of the body particle k of `ps`.
+  const Vec3& offset(const ParticleSet<Dim>& ps, std::size_t k) const { return local[ps.gid(k) - firstGid]; }
   Mat3 inertiaWorld() const;
   Vec3 velocityAt(const Vec3& x) const;
   // A world point in the shape's frame (about the shape's centre).
@@ -111,10 +120,17 @@ template <int Dim>
 class RigidBodies {
  public:
   RigidBodies() = default;
-  // `ps` holds the bodies' particles (kind Body, body index = spec index), as buildSceneParticles
-  // made them. Mass properties come from the particles (mass = body density x volume).
+  // `ps` holds all the bodies' particles (kind Body, body index = spec index), as buildSceneParticles
+  // made them, each body's with consecutive global ids. Mass properties come from the particles
+  // (mass = body density x volume). `ranks`: the ranks the particles will be spread over (null: one).
   RigidBodies(std::vector<BodySpec<Dim>> specs, const ParticleSet<Dim>& ps, double dx,
-              const Vec<Dim>& gravity);
+              const Vec<Dim>& gravity, const Communicator* ranks = nullptr);
+
+  // This rank's copies of body i's particles: the owned ones first (ownedMembers(i) of them), then
+  // its ghosts. index() finds them again after `ps` was reordered (an exchange of ghosts).
+  void index(const ParticleSet<Dim>& ps);
+  const std::vector<std::size_t>& members(std::size_t i) const { return members_[i]; }
+  std::size_t ownedMembers(std::size_t i) const { return ownedMembers_[i]; }
 
   bool empty() const { return bodies_.empty(); }
   std::size_t size() const { return bodies_.size(); }
@@ -141,7 +157,7 @@ class RigidBodies {
   void settle(ParticleSet<Dim>& ps, double factor, bool atRest);
   // Puts every body's particles at its pose with its rigid velocity.
   void place(ParticleSet<Dim>& ps) const {
-    for (const auto& b : bodies_) place(ps, b, nullptr);
+    for (std::size_t i = 0; i < bodies_.size(); ++i) place(ps, i, bodies_[i], nullptr);
   }
   // Back to the state at the start of the step (a failed step), particles included.
   void restore(ParticleSet<Dim>& ps);
@@ -174,15 +190,23 @@ class RigidBodies {
   }
 
  private:
-  void place(ParticleSet<Dim>& ps, const RigidBody<Dim>& b, const VectorView<Dim>* v0) const;
+  void place(ParticleSet<Dim>& ps, std::size_t i, const RigidBody<Dim>& b, const VectorView<Dim>* v0) const;
+  // In place over n values: their sums over the ranks.
+  void sumOverRanks(double* values, std::size_t n) const {
+    if (ranks_ && ranks_->size() > 1 && n > 0) ranks_->sum(values, static_cast<int>(n));
+  }
   static bool held(const RigidBody<Dim>& b, bool settling) { return settling && !b.spec.settlesWithPool; }
   double rotationalAddedInertia(const RigidBody<Dim>& b) const;
   void contact(const ParticleSet<Dim>& ps, const Neighbourhood<Dim>& nb, bool settling);
-  void sumLoads(const ParticleSet<Dim>& ps, const VectorView<Dim>& solidForce, RigidBody<Dim>& b) const;
+  // Every body's force and torque (about X) from the fluid force on its particles, over the ranks.
+  void sumLoads(const ParticleSet<Dim>& ps, const VectorView<Dim>& solidForce);
   // V += dt accel, Omega += dt angularAccel on the components that are free.
   void advance(RigidBody<Dim>& b, const Vec3& accel, const Vec3& angularAccel, double dt) const;
 
   std::vector<RigidBody<Dim>> bodies_;
+  std::vector<std::vector<std::size_t>> members_;
+  std::vector<std::size_t> ownedMembers_;
+  const Communicator* ranks_ = nullptr;
   std::vector<RigidBody<Dim>> saved_;  // the state at the start of the step
   double contactDistance_ = 0.0, restitution_ = 0.0, addedMassFactor_ = 0.0, fluidDensity_ = 1000.0;
   Vec<Dim> gravity_{};

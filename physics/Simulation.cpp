@@ -160,7 +160,7 @@ ParticleSet<Dim> buildSceneParticles(const ParameterList& scene, const Lattice& 
 }
 
 template <int Dim>
-Simulation<Dim>::Simulation(const ParameterList& scene) : scene_(scene) {
+Simulation<Dim>::Simulation(const ParameterList& scene, MPI_Comm comm) : scene_(scene), comm_(comm) {
   const auto& dom = scene.sublist("Domain");
   domain_.lo = vecOf<Dim>(dom, "Lower Corner");
   domain_.hi = vecOf<Dim>(dom, "Upper Corner");
@@ -195,7 +195,7 @@ Simulation<Dim>::Simulation(const ParameterList& scene) : scene_(scene) {
   std::vector<BodySpec<Dim>> specs = bodySpecs<Dim>(scene);
   ps_ = buildSceneParticles<Dim>(scene, lattice, walls_, specs);
   if (ps_.count(ParticleKind::Fluid) == 0) throw std::invalid_argument("the scene has no fluid particles");
-  bodies_ = RigidBodies<Dim>(std::move(specs), ps_, dx_, gravity_);
+  bodies_ = RigidBodies<Dim>(std::move(specs), ps_, dx_, gravity_, &comm_);
   const auto& rb = scene.sublist("Rigid Bodies");
   bodies_.setContact(rb.get<double>("Contact Distance") * dx_, rb.get<double>("Contact Restitution"));
   passiveBodies_ = passiveBodyCoupling(scene);
@@ -211,9 +211,6 @@ Simulation<Dim>::Simulation(const ParameterList& scene) : scene_(scene) {
                                 " (enlarge Domain or move the block)");
   }
   if (distributed()) {
-    if (!bodies_.empty())
-      throw std::invalid_argument("Geometry/Blocks: rigid bodies on " + std::to_string(comm_.size()) +
-                                  " MPI ranks are not supported yet (issue 15); run this scene on one rank");
     rebalanceAbove_ = scene.sublist("Parallel").get<double>("Rebalance Imbalance");
     solidWork_ = scene.sublist("Parallel").get<double>("Solid Work");
     preconditionerReuse_ = scene.sublist("Linear Solver").get<int>("Preconditioner Reuse");
@@ -223,11 +220,11 @@ Simulation<Dim>::Simulation(const ParameterList& scene) : scene_(scene) {
     halo_ = std::make_unique<Halo<Dim>>(comm_);
     partition_->balance(ps_, solidWork_);  // every rank holds the whole set: the same cuts everywhere
     halo_->distribute(ps_, *partition_);
-    ++ordering_;
+    reordered();
   }
 
   // Compose the modules the scene names, in step order; only those are constructed.
-  const ModuleSetup setup{scene, dx_, h, kernel_->type(), lattice, startTime_};
+  const ModuleSetup setup{scene, dx_, h, kernel_->type(), lattice, startTime_, comm_};
   auto& registry = ModuleRegistry<Dim>::instance();
   std::vector<std::string> names = splitModuleList(scene.sublist("Physics").get<std::string>("Modules"));
   std::vector<Module<Dim>*> conditions;
@@ -272,7 +269,13 @@ void Simulation<Dim>::adopt(ParticleSet<Dim> all) {
   partition_->balance(ps_, solidWork_);
   halo_->distribute(ps_, *partition_);
   exchangeDue_ = true;
+  reordered();
+}
+
+template <int Dim>
+void Simulation<Dim>::reordered() {
   ++ordering_;
+  bodies_.index(ps_);
 }
 
 template <int Dim>
@@ -283,7 +286,7 @@ void Simulation<Dim>::exchange() {
     halo_->update(ps_, *partition_);
     ++rebalances_;
   }
-  ++ordering_;
+  reordered();
   ++exchanges_;
 }
 
@@ -372,7 +375,7 @@ void Simulation<Dim>::checkBodies() const {
           << support << " m (make it thicker or the spacing finer)";
       throw std::invalid_argument(msg.str());
     }
-    for (std::size_t k = b.begin; k < b.end; ++k)
+    for (std::size_t k : bodies_.members(i))
       if (!domain_.contains(&ps_.x(k, 0)))
         throw std::invalid_argument(where + "the body reaches outside the Domain (enlarge Domain or move the body)");
     for (std::size_t c = 0; c < ps_.size(); ++c) {

@@ -43,8 +43,9 @@ struct StepDiagnostics {
 template <int Dim>
 class Simulation {
  public:
-  // `scene`: a validated scene (loadScene). Builds the particles and composes the modules.
-  explicit Simulation(const Teuchos::ParameterList& scene);
+  // `scene`: a validated scene (loadScene). Builds the particles and composes the modules, and
+  // spreads them over the ranks of `comm` (MPI_COMM_SELF: this process runs the whole scene).
+  explicit Simulation(const Teuchos::ParameterList& scene, MPI_Comm comm = MPI_COMM_WORLD);
   ~Simulation();
 
   // Advances one step. On failure (NaN, particle out of the domain, solver failure, wall
@@ -121,6 +122,8 @@ class Simulation {
   // particle has moved far enough since the last (checkHaloReach); in between the ghosts' values are
   // refreshed, the particle order and so the PPE's maps stay, and the preconditioner is reused.
   void exchange();
+  // After the particles were reordered (distributed, exchanged): new ordering, the bodies re-indexed.
+  void reordered();
   Vec<Dim> gravity_{};
   double time_ = 0.0, startTime_, endTime_, lastDt_ = 0.0, settlingDamping_;
   long long step_ = 0, maxSteps_;

@@ -12,6 +12,12 @@ are |p - p1|max <= tol |p1|max, |u - u1|max <= tol |u1|max and |x - x1|max <= to
 PASS/FAIL line per rank count and quantity; exit status 1 on any failure (a run that fails too).
 --restart 60:2:3 adds a run that writes a checkpoint at step 60 on 2 ranks and is continued from it
 to the last step on 3, compared like the others (a checkpoint does not depend on the ranks).
+A scene with rigid bodies compares their last rows of bodies.csv too: centre of mass against tol dx,
+velocity against tol U and angular velocity against tol U / R (U the largest particle speed of the
+one-rank run, R the body's radius, from its particles: the surface speed it makes), and some run on several ranks
+must report each body owned by more than one rank: else the test would not test the sums of the
+bodies' loads over the ranks. Every row of cavity.csv (Output/Cavity) is compared too, each column
+against tol times its largest one-rank value.
 """
 import argparse
 import os
@@ -43,7 +49,26 @@ def run(plunge, scene, out, ranks, steps, sets, restart=None, fresh=True):
         raise SystemExit(f"FAIL  {ranks} ranks: the run failed (exit status {r.returncode})")
     if restart and not re.search(r"^restart: .* at step [1-9]", r.stdout, re.M):
         raise SystemExit(f"FAIL  {ranks} ranks: the run did not continue from {restart}")
-    return vc.load_snapshot(vc.snapshot_paths(out)[-1])
+    snap = vc.load_snapshot(vc.snapshot_paths(out)[-1])
+    cavity_csv = os.path.join(out, "cavity.csv")
+    if os.path.exists(cavity_csv):
+        snap["cavity"] = np.genfromtxt(cavity_csv, delimiter=",", names=True)
+    bodies_csv = os.path.join(out, "bodies.csv")
+    if os.path.exists(bodies_csv):
+        rows = np.genfromtxt(bodies_csv, delimiter=",", names=True)
+        last = rows[rows["step"] == rows["step"].max()]
+        snap["bodies"] = {q: np.column_stack([last[c] for c in cols]) for q, cols in
+                        (("X", ("x", "y", "z")), ("V", ("vx", "vy", "vz")), ("Omega", ("wx", "wy", "wz")))}
+        snap["owners"] = [int(m) for m in re.findall(r"^body '.*; owned by (\d+) of \d+ ranks$", r.stdout, re.M)]
+    return snap
+
+
+def body_radii(snap):
+    """Each body's largest distance of its particles from its centre of mass (snapshot, bodies.csv)."""
+    kind_body = 2  # core/Particles.hpp ParticleKind::Body
+    return np.array([np.linalg.norm(snap["position"][(snap["kind"] == kind_body) & (snap["body"] == i)]
+                                    - X[:snap["position"].shape[1]], axis=1).max()
+                     for i, X in enumerate(snap["bodies"]["X"])])
 
 
 def main():
@@ -83,6 +108,28 @@ def main():
             diff = np.abs(s[key] - ref[key]).max() / scale
             ok &= vc.check(f"{os.path.basename(a.scene)} after {ref['step']} steps, {labels[k]} against "
                            f"{a.ranks[0]}: max {name} difference (relative)", diff, tol)
+        for q, what in (("X", "centre of mass"), ("V", "velocity"), ("Omega", "angular velocity")):
+            if "bodies" not in ref:
+                break
+            U = np.linalg.norm(ref["velocity"], axis=1).max()
+            scale = {"X": dx, "V": U, "Omega": U / body_radii(ref)[:, None]}[q]
+            diff = (np.abs(s["bodies"][q] - ref["bodies"][q]) / scale).max()
+            ok &= vc.check(f"{os.path.basename(a.scene)} after {ref['step']} steps, {labels[k]} against "
+                           f"{a.ranks[0]}: bodies' {what} difference (relative)", diff, tol)
+    if "cavity" in ref:  # every row of cavity.csv, each column against its largest one-rank value
+        for k in [r for r in snaps if r != a.ranks[0]]:
+            c, r = snaps[k]["cavity"], ref["cavity"]
+            if len(c) != len(r):
+                ok &= vc.check(f"cavity.csv rows, {labels[k]} against {a.ranks[0]}: missing", abs(len(c) - len(r)), 0)
+                continue
+            diff = max(np.nanmax(np.abs(c[n] - r[n])) / max(np.nanmax(np.abs(r[n])), 1e-300)
+                       if np.any(np.isfinite(r[n])) else 0.0 for n in r.dtype.names if n not in ("step", "time"))
+            ok &= vc.check(f"cavity.csv, {len(r)} rows, {labels[k]} against {a.ranks[0]}: max difference "
+                           "(relative to each column's largest)", diff, tol)
+    if "bodies" in ref:
+        spread = np.max([snaps[k]["owners"] for k in snaps if k != a.ranks[0]], axis=0)
+        ok &= vc.check("bodies owned by one rank only in every run on several ranks (their loads' sums over "
+                       "ranks untested)", int(np.sum(spread < 2)), 0)
     return 0 if ok else 1
 
 

@@ -156,8 +156,8 @@ TEST(RigidBody, FreeFlightIsExact) {
   const auto& ps = sim.particles();
   const double c = std::cos(5.0 * t), s = std::sin(5.0 * t);
   double worst = 0.0;
-  for (std::size_t k = b.begin; k < b.end; ++k) {
-    const Vec3& l = b.local[k - b.begin];
+  for (std::size_t k : sim.bodies().members(0)) {
+    const Vec3& l = b.offset(ps, k);
     worst = std::max(worst, std::abs(ps.x(k, 0) - (b.X[0] + c * l[0] - s * l[1])));
     worst = std::max(worst, std::abs(ps.v(k, 1) - (b.V[1] + 5.0 * (c * l[0] - s * l[1]))));
   }

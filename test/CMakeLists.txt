@@ -288,6 +288,7 @@ function(plunge_mpi_test name label)
 endfunction()
 plunge_mpi_test(test_decomposition unit SOURCES DecompositionTest.cpp)
 plunge_mpi_test(test_distributed_poisson verification SOURCES DistributedPoissonTest.cpp LIBS plunge_solvers plunge_io)
+plunge_mpi_test(test_distributed_bodies unit SOURCES DistributedBodyTest.cpp LIBS plunge_scene)
 # The same scene on 1, 2 and 3 ranks agrees to the pressure solver's tolerance (scripts/rank_agreement.py):
 # the dam break and the elliptical drop over 100 steps, the periodic Taylor-Green vortex over 20 (it
 # amplifies any perturbation of 1e-9 to 1e-5 within ten steps from step 30, on one rank too: a
@@ -303,10 +304,12 @@ plunge_rank_agreement(dam_break dam_break/scene.xml 100 --restart 60:2:3)
 plunge_rank_agreement(elliptical_drop elliptical_drop/scene.xml 100 --restart 50:3:1)
 plunge_rank_agreement(taylor_green-periodic taylor_green/scene.xml 20)
 plunge_rank_agreement(dam_break-box3d dam_break/box3d.xml 10 --set "Geometry/Particle Spacing=0.0146")
-# What does not run distributed yet is refused on several ranks, naming it.
-add_test(NAME mpi:bodies-refused-on-ranks
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh ${PLUNGE_MPIRUN} ${PLUNGE_MPIRUN_FLAGS} -np 2 $<TARGET_FILE:plunge> run
-          ${PROJECT_SOURCE_DIR}/examples/floating_cylinder/scene.xml --output ${CMAKE_CURRENT_BINARY_DIR}/bodies-on-ranks
-          --set "Time Stepping/Maximum Steps=1")
-set_tests_properties(mpi:bodies-refused-on-ranks PROPERTIES LABELS params
-  PASS_REGULAR_EXPRESSION "rigid bodies on 2 MPI ranks are not supported yet.*exit status [1-9]")
+# Rigid bodies over the ranks: the paper's spinning circle entering the water at D/10 (its body
+# spans 2 of 3 ranks: the cut passes through it above the water), and the floating cylinder through
+# its last settling steps and release, whose body spans the cut at the free surface on 2 and 3 ranks,
+# with the corrected gradient and the zero-ambient surface form: the loads on its particles read their
+# ghost fluid neighbours' renormalisation and surface rows.
+plunge_rank_agreement(cylinder_entry-spin cylinder_entry/spin200.xml 100 --restart 60:2:3
+  --set "Geometry/Particle Spacing=0.00254")
+plunge_rank_agreement(floating_cylinder floating_cylinder/scene.xml 100 --set "Time Stepping/Settling Time=0.05"
+  --set "Pressure/Gradient Form=Corrected" --set "Pressure/Surface Gradient Form=Zero Ambient")

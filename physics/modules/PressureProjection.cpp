@@ -21,7 +21,7 @@ template <int Dim>
 PressureProjection<Dim>::PressureProjection(const ModuleSetup& s,
                                             std::vector<Module<Dim>*> conditions)
     : conditions_(std::move(conditions)),
-      solver_(s.scene.sublist("Linear Solver")),
+      solver_(s.scene.sublist("Linear Solver"), s.ranks),
       etaOverH_(s.scene.sublist("Pressure").get<double>("Laplacian Eta")) {
   const auto& p = s.scene.sublist("Pressure");
   divergence_ = divergenceFormFromName(p.get<std::string>("Divergence Form"));
@@ -131,8 +131,11 @@ void PressureProjection<Dim>::rightHandSide(StepContext<Dim>& ctx) {
   const auto nb = ctx.nb();
   const std::size_t n = ps.nOwned;
   if (needsL_) {
-    if (L_.extent(0) != n) L_ = TensorView<Dim>("renormalisation", n);
+    // The reaction on a body particle reads its ghost fluid neighbours' L (correctVelocity).
+    const std::size_t rowsL = ctx.bodies && !ctx.bodies->empty() ? ps.size() : n;
+    if (L_.extent(0) != rowsL) L_ = TensorView<Dim>("renormalisation", rowsL);
     renormalisation<Dim>(nb, L_);
+    if (rowsL > n) ctx.refreshGhosts(L_.data(), Dim * Dim);
   }
   if (div_.extent(0) != n) div_ = ScalarView("div u*", n);
   if (extrapolateWalls_) {
@@ -197,6 +200,10 @@ double PressureProjection<Dim>::classifyRows(const StepContext<Dim>& ctx) {
   // reads the neighbours' rows).
   rows_.resize(ps.size(), SurfaceRow::Interior);
   ctx.refreshGhosts(rows_.data());
+  if (!mask_.empty()) {  // the gradient form of ghost fluid, for the reaction on body particles
+    mask_.resize(ps.size(), 0);
+    ctx.refreshGhosts(mask_.data());
+  }
   return K;
 }
 
