@@ -275,7 +275,7 @@ set_tests_properties(verify:dam_break-slab3d PROPERTIES LABELS verification TIME
 # Distributed runs (core/Partition, core/Halo): the same test programs on 1, 2 and 3 ranks
 # (oversubscribed on a 2-core machine). mpirun's exit status is the worst rank's.
 find_program(PLUNGE_MPIRUN NAMES mpirun REQUIRED)
-set(PLUNGE_MPIRUN_FLAGS --oversubscribe --allow-run-as-root)
+set(PLUNGE_MPIRUN_FLAGS --oversubscribe --allow-run-as-root --mca mpi_yield_when_idle 1)
 function(plunge_mpi_test name label)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
@@ -283,7 +283,8 @@ function(plunge_mpi_test name label)
   target_compile_definitions(${name} PRIVATE PLUNGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   foreach(np 1 2 3)
     add_test(NAME "mpi:${name}:${np}" COMMAND ${PLUNGE_MPIRUN} ${PLUNGE_MPIRUN_FLAGS} -np ${np} $<TARGET_FILE:${name}>)
-    set_tests_properties("mpi:${name}:${np}" PROPERTIES LABELS ${label} PROCESSORS ${np} TIMEOUT 300)
+    set_tests_properties("mpi:${name}:${np}" PROPERTIES LABELS ${label} PROCESSORS ${np} TIMEOUT 300
+      ENVIRONMENT OMP_NUM_THREADS=1)
   endforeach()
 endfunction()
 plunge_mpi_test(test_decomposition unit SOURCES DecompositionTest.cpp)

@@ -91,3 +91,32 @@ TEST(DistributedBody, MovesAsOnOneProcess) {
   // And the body did exchange momentum with the water (the test is not one of free flight).
   EXPECT_LT(b.V[0], 0.9 * spread.bodies()[0].spec.velocity[0]);
 }
+
+// The contact patch of a body with a wall is summed over the ranks its particles are on: a ball
+// thrown down onto a floor stops its approach there (inelastic contact) as on one process. The
+// fluid (a small drop far away) does not reach it, so the two runs differ only by the order of the
+// patch sums: to round-off.
+TEST(DistributedBody, ContactStopsItAsOnOneProcess) {
+  const auto scene = loadScene(std::string(PLUNGE_SOURCE_DIR) + "/test/data/body_drop_on_floor.xml", {});
+  Simulation<2> whole(*scene.params, MPI_COMM_SELF);
+  Simulation<2> spread(*scene.params);
+  const Communicator& ranks = spread.ranks();
+  if (ranks.size() > 1) {
+    EXPECT_GE(ranks.sum(static_cast<long long>(spread.bodies().ownedMembers(0) > 0)), 2)
+        << "the body does not span the ranks: the test tests nothing";
+  }
+  while (!whole.finished()) {
+    whole.step();
+    spread.step();
+  }
+  const auto &a = whole.bodies()[0], &b = spread.bodies()[0];
+  // Free flight would end at vy = -3 - 9.81 x 0.1; resting on the floor it is 0 to within the
+  // gravity of one step (g dt), and the ball still rolls (it keeps its spin and moves along x).
+  EXPECT_GT(a.V[1], -9.81 * 1e-3 * 1.01) << "the ball did not stop at the floor";
+  EXPECT_GT(a.V[0], 0.1);
+  for (int d = 0; d < 3; ++d) {
+    EXPECT_NEAR(b.X[d], a.X[d], 1e-12);
+    EXPECT_NEAR(b.V[d], a.V[d], 1e-12);
+    EXPECT_NEAR(b.Omega[d], a.Omega[d], 1e-11);
+  }
+}
