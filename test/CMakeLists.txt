@@ -297,20 +297,22 @@ plunge_mpi_test(test_distributed_bodies unit SOURCES DistributedBodyTest.cpp LIB
 # a checkpoint written on 2 (3) ranks continued on 3 (1).
 function(plunge_rank_agreement name scene steps)
   add_test(NAME "mpi:agreement:${name}"
-    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/rank_agreement.py ${PROJECT_SOURCE_DIR}/examples/${scene}
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/rank_agreement.py ${PROJECT_SOURCE_DIR}/${scene}
             ${CMAKE_CURRENT_BINARY_DIR}/agreement-${name} --steps ${steps} --plunge $<TARGET_FILE:plunge> ${ARGN})
   set_tests_properties("mpi:agreement:${name}" PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 600)
 endfunction()
-plunge_rank_agreement(dam_break dam_break/scene.xml 100 --restart 60:2:3)
-plunge_rank_agreement(elliptical_drop elliptical_drop/scene.xml 100 --restart 50:3:1)
-plunge_rank_agreement(taylor_green-periodic taylor_green/scene.xml 20)
-plunge_rank_agreement(dam_break-box3d dam_break/box3d.xml 10 --set "Geometry/Particle Spacing=0.0146")
+plunge_rank_agreement(dam_break examples/dam_break/scene.xml 100 --restart 60:2:3)
+plunge_rank_agreement(elliptical_drop examples/elliptical_drop/scene.xml 100 --restart 50:3:1)
+plunge_rank_agreement(taylor_green-periodic examples/taylor_green/scene.xml 20)
+plunge_rank_agreement(dam_break-box3d examples/dam_break/box3d.xml 10 --set "Geometry/Particle Spacing=0.0146")
 # Rigid bodies over the ranks: the paper's spinning circle entering the water at D/10 (its body
 # spans 2 of 3 ranks: the cut passes through it above the water), and the floating cylinder through
 # its last settling steps and release, whose body spans the cut at the free surface on 2 and 3 ranks,
 # with the corrected gradient and the zero-ambient surface form: the loads on its particles read their
 # ghost fluid neighbours' renormalisation and surface rows.
-plunge_rank_agreement(cylinder_entry-spin cylinder_entry/spin200.xml 100 --restart 60:2:3
+plunge_rank_agreement(cylinder_entry-spin examples/cylinder_entry/spin200.xml 100 --restart 60:2:3
   --set "Geometry/Particle Spacing=0.00254")
-plunge_rank_agreement(floating_cylinder floating_cylinder/scene.xml 100 --set "Time Stepping/Settling Time=0.05"
+plunge_rank_agreement(floating_cylinder examples/floating_cylinder/scene.xml 100 --set "Time Stepping/Settling Time=0.05"
   --set "Pressure/Gradient Form=Corrected" --set "Pressure/Surface Gradient Form=Zero Ambient")
+# And a spinning sphere dropped into a small 3D tank over 30 steps (its body spans 2 and 3 ranks).
+plunge_rank_agreement(sphere_drop3d test/data/sphere_drop3d.xml 30)
