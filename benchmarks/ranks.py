@@ -2,12 +2,14 @@
 """Strong scaling over MPI ranks (issue 15): the same scene for the same steps on 1 and 2 ranks
 (one thread each), and on one rank with 2 threads for comparison, per phase of the step.
 
-    /usr/bin/python3 benchmarks/ranks.py [--cases dam80 tank3d] [--steps N] [--label TEXT]
+    /usr/bin/python3 benchmarks/ranks.py [--cases dam80 tank3d] [--steps N] [--repeat K] [--label TEXT]
 
 Cases: dam80 (the dam break at L/80, 18 000 particles, 300 steps) and tank3d (benchmarks/tank3d.xml,
 238 000 particles, 10 steps). A phase's time on several ranks is the sum over the steps of its
-largest time over the ranks (what the run prints). Appends one table per case to
-benchmarks/results/ranks.md; run it on a quiet machine (it prints the load before each run).
+largest time over the ranks (what the run prints). --repeat K runs the three configurations K times
+in turn and keeps each one's fastest run (wall time; its phases with it): single runs here differ by
+up to 40 %. Appends one table per case to benchmarks/results/ranks.md; run it on a quiet machine (it
+prints the load before each run).
 """
 import argparse
 import datetime
@@ -53,6 +55,7 @@ def main():
     ap.add_argument("--cases", nargs="+", default=list(CASES), choices=list(CASES))
     ap.add_argument("--steps", type=int, help="steps per run (default: the case's)")
     ap.add_argument("--label", default="")
+    ap.add_argument("--repeat", type=int, default=1, help="runs of each configuration; the fastest is kept")
     ap.add_argument("--plunge", default=os.path.join(vc.ROOT, "build", "plunge"))
     ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--output", default="/tmp/plunge-ranks")
@@ -63,15 +66,17 @@ def main():
         case = CASES[name]
         steps = a.steps or case["steps"]
         res = {}
-        for ranks, threads in CONFIGS:
-            res[(ranks, threads)] = run(case, ranks, threads, steps, os.path.join(a.output, f"{name}-{ranks}x{threads}"),
-                                        a.plunge, a.set)
-            r = res[(ranks, threads)]
-            print(f"{name}: {ranks} ranks x {threads} threads: {r['wall']:.2f} s wall, {r['iterations']:.1f} PPE "
-                  f"iterations (load before {r['load']:.2f})", flush=True)
+        for _ in range(a.repeat):
+            for ranks, threads in CONFIGS:
+                r = run(case, ranks, threads, steps, os.path.join(a.output, f"{name}-{ranks}x{threads}"), a.plunge, a.set)
+                print(f"{name}: {ranks} ranks x {threads} threads: {r['wall']:.2f} s wall, {r['iterations']:.1f} PPE "
+                      f"iterations (load before {r['load']:.2f})", flush=True)
+                if (ranks, threads) not in res or r["wall"] < res[(ranks, threads)]["wall"]:
+                    res[(ranks, threads)] = r
         base = res[(1, 1)]
+        best = f", fastest of {a.repeat}" if a.repeat > 1 else ""
         lines.append(f"\n### {name}: {base['particles']} particles, {steps} steps "
-                     f"({datetime.date.today()}{', ' + a.label if a.label else ''})\n")
+                     f"({datetime.date.today()}{', ' + a.label if a.label else ''}{best})\n")
         lines.append("| phase | 1 rank x 1 thread [s] | 2 ranks x 1 thread [s] | speed-up | 1 rank x 2 threads [s] | speed-up |")
         lines.append("|---|---|---|---|---|---|")
         rows = [(p, base["phases"][p], res[(2, 1)]["phases"][p], res[(1, 2)]["phases"][p]) for p in PHASES]

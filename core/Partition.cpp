@@ -54,17 +54,18 @@ int Partition<Dim>::owner(const double* x) const {
 }
 
 template <int Dim>
-void Partition<Dim>::neighbourRanks(const double* x, int self, std::vector<int>& ranks) const {
+void Partition<Dim>::neighbourRanks(const double* x, int self, std::vector<int>& ranks, int reach) const {
   ranks.clear();
   std::array<int, Dim> c0;
   for (int d = 0; d < Dim; ++d) c0[d] = cellCoordinate(x[d], d);
+  const int side = 2 * reach + 1;
   int total = 1;
-  for (int d = 0; d < Dim; ++d) total *= 3;
+  for (int d = 0; d < Dim; ++d) total *= side;
   for (int m = 0; m < total; ++m) {
     std::array<int, Dim> c;
     bool inside = true;
-    for (int d = 0, r = m; d < Dim; ++d, r /= 3) {
-      c[d] = c0[d] + r % 3 - 1;
+    for (int d = 0, r = m; d < Dim; ++d, r /= side) {
+      c[d] = c0[d] + r % side - reach;
       if (c[d] < 0 || c[d] >= nCells_[d]) {
         if (!domain_.periodic[d]) { inside = false; break; }
         c[d] = (c[d] + nCells_[d]) % nCells_[d];
@@ -74,6 +75,16 @@ void Partition<Dim>::neighbourRanks(const double* x, int self, std::vector<int>&
     const int r = ownerOfKey(keyOfCell(c));
     if (r != self && std::find(ranks.begin(), ranks.end(), r) == ranks.end()) ranks.push_back(r);
   }
+}
+
+template <int Dim>
+double Partition<Dim>::allowance(const double* x, double radius) const {
+  double c = cellSize_[0];
+  for (int d = 1; d < Dim; ++d) c = std::min(c, cellSize_[d]);
+  if (!(radius > 0.0 && radius <= c)) throw std::invalid_argument("Partition::allowance: radius must be in (0, cell]");
+  std::vector<int> others;
+  neighbourRanks(x, owner(x), others, 2);
+  return others.empty() ? 0.5 * (3.0 * c - radius) : 0.5 * (c - radius);
 }
 
 template <int Dim>

@@ -29,8 +29,18 @@ class Partition {
 
   // The rank owning position x (inside the domain).
   int owner(const double* x) const;
-  // The ranks other than `self` owning a cell next to x's cell (periodic axes wrap), each once.
-  void neighbourRanks(const double* x, int self, std::vector<int>& ranks) const;
+  // The ranks other than `self` owning a cell within `reach` cells of x's cell (periodic axes
+  // wrap), each once.
+  void neighbourRanks(const double* x, int self, std::vector<int>& ranks, int reach = 1) const;
+
+  // How far a particle at x may move from there before a halo made with the particles where they
+  // are now (core/Halo.hpp: the other ranks' particles in the cells next to a rank's own) could miss
+  // a neighbour within `radius` (at most a cell, c), as long as every particle keeps within its own
+  // allowance. A neighbour is missed only across the cell between a rank's cells and those its halo
+  // leaves out: two particles moving towards each other may close c - radius, (c - radius) / 2 each.
+  // A particle whose cells within 2 are all its owner's is 2 cells from any other rank's particle
+  // that is not its owner's ghost and from any rank that does not hold it as a ghost: (3c - radius) / 2.
+  double allowance(const double* x, double radius) const;
 
   // The key of x's cell along the curve.
   std::uint64_t key(const double* x) const;

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <iostream>
 #include <sstream>
+#include <unordered_map>
 #include <stdexcept>
 
 namespace plunge {
@@ -214,8 +215,8 @@ Simulation<Dim>::Simulation(const ParameterList& scene, MPI_Comm comm) : scene_(
     rebalanceAbove_ = scene.sublist("Parallel").get<double>("Rebalance Imbalance");
     solidWork_ = scene.sublist("Parallel").get<double>("Solid Work");
     preconditionerReuse_ = scene.sublist("Linear Solver").get<int>("Preconditioner Reuse");
-    // Cells of kHaloReach supports: a particle and its neighbour may each move (kHaloReach - 1) / 2
-    // supports from where the halo was made before it could miss a neighbour (checkHaloReach).
+    // Cells of kHaloReach supports: a particle may move half a support or more from where the halo
+    // was made before it could miss a neighbour (Partition::allowance, checkHaloReach).
     partition_ = std::make_unique<Partition<Dim>>(domain_, kHaloReach * kernel_->supportRadius(), comm_);
     halo_ = std::make_unique<Halo<Dim>>(comm_);
     partition_->balance(ps_, solidWork_);  // every rank holds the whole set: the same cuts everywhere
@@ -422,6 +423,7 @@ void Simulation<Dim>::advance() {
       exchange();
       xExchanged_ = VectorView<Dim>("x at the exchange", ps_.nOwned);
       Kokkos::deep_copy(xExchanged_, Kokkos::subview(ps_.x, std::make_pair(std::size_t{0}, ps_.nOwned), Kokkos::ALL));
+      haloAllowances();
       exchangeDue_ = false;
     } else {  // the ghosts as their owners ended the last step
       halo_->refreshPositions(ps_);
@@ -511,38 +513,60 @@ void Simulation<Dim>::advance() {
   lastFallback_ = ctx.ppeFallback;
 }
 
-// The halo holds the particles in the cells next to this rank's as they were at the last exchange;
-// a particle and its neighbour may each move (kHaloReach - 1) / 2 supports from there before a
-// neighbour could be missed (checked). A new halo means new PPE maps and so a preconditioner set-up:
-// the next step starts with an exchange when it sets the preconditioner up anyway (Linear Solver/
-// Preconditioner Reuse) and a particle has moved a quarter of the allowance, or at any step once one
-// is within two of this step's largest moves of the allowance.
+// The halo holds the particles in the cells (kHaloReach supports wide) next to this rank's as they
+// were at the last exchange; each particle may move its Partition::allowance from there (half a
+// support, or two and a half deep inside a rank's part of space) before a neighbour could be missed
+// (checked). A new halo means new PPE maps and so a preconditioner set-up: the next step starts with
+// an exchange when it sets the preconditioner up anyway (Linear Solver/Preconditioner Reuse) and a
+// particle has moved a quarter of its allowance, or at any step once one is within two of this
+// step's largest moves of its allowance.
+template <int Dim>
+void Simulation<Dim>::haloAllowances() {
+  const double R = kernel_->supportRadius();
+  allowance_.resize(ps_.nOwned);
+  std::unordered_map<std::uint64_t, double> byCell;  // the allowance is the same across a cell
+  for (std::size_t a = 0; a < ps_.nOwned; ++a) {
+    const double* x = &ps_.x(a, 0);
+    auto it = byCell.find(partition_->key(x));
+    if (it == byCell.end()) it = byCell.emplace(partition_->key(x), partition_->allowance(x, R)).first;
+    allowance_[a] = it->second;
+  }
+}
+
 template <int Dim>
 void Simulation<Dim>::checkHaloReach() {
-  const double limit = 0.5 * (kHaloReach - 1.0) * kernel_->supportRadius();
-  double moved2 = 0.0, step2 = 0.0;
+  // Of the owned particles: the largest move since the exchange as a fraction of its allowance, the
+  // largest of (that move + two of this step's largest moves) likewise, and the largest step.
+  double worst = 0.0, step2 = 0.0;
   std::size_t farthest = 0;
   for (std::size_t a = 0; a < ps_.nOwned; ++a) {
-    const Vec<Dim> moved = domain_.separation(&ps_.x(a, 0), &xExchanged_(a, 0));
     const Vec<Dim> inStep = domain_.separation(&ps_.x(a, 0), &x0_(a, 0));
     step2 = std::max(step2, dot<Dim>(inStep, inStep));
-    const double m2 = dot<Dim>(moved, moved);
-    if (m2 > moved2) {
-      moved2 = m2;
+  }
+  double far[2] = {0.0, std::sqrt(step2)};  // then: the largest step over the ranks
+  comm_.max(&far[1], 1);
+  double nearing = 0.0;
+  for (std::size_t a = 0; a < ps_.nOwned; ++a) {
+    const Vec<Dim> moved = domain_.separation(&ps_.x(a, 0), &xExchanged_(a, 0));
+    const double m = std::sqrt(dot<Dim>(moved, moved)) / allowance_[a];
+    if (m > worst) {
+      worst = m;
       farthest = a;
     }
+    nearing = std::max(nearing, m + 2.0 * far[1] / allowance_[a]);
   }
-  if (moved2 > limit * limit) {
+  if (worst > 1.0) {
     std::ostringstream msg;
-    msg << "particle " << farthest << " (global id " << ps_.gid(farthest) << ") moved " << std::sqrt(moved2)
-        << " m since the last exchange of ghosts, more than the halo allows (" << limit
+    msg << "particle " << farthest << " (global id " << ps_.gid(farthest) << ") moved " << worst * allowance_[farthest]
+        << " m since the last exchange of ghosts, more than the halo allows (" << allowance_[farthest]
         << " m): lower Time Stepping/CFL Factor or the time step";
     throw std::runtime_error(msg.str());
   }
-  double far[2] = {std::sqrt(moved2), std::sqrt(step2)};
+  far[0] = worst;
+  far[1] = nearing;
   comm_.max(far, 2);
   const bool setUpNext = preconditionerReuse_ <= 1 || (step_ + 1) % preconditionerReuse_ == 0;  // next solve index
-  exchangeDue_ = far[0] > limit - 2.0 * far[1] || (setUpNext && far[0] > 0.25 * limit);
+  exchangeDue_ = far[1] > 1.0 || (setUpNext && far[0] > 0.25);
 }
 
 template <int Dim>

@@ -47,6 +47,9 @@ class Simulation {
   // spreads them over the ranks of `comm` (MPI_COMM_SELF: this process runs the whole scene).
   explicit Simulation(const Teuchos::ParameterList& scene, MPI_Comm comm = MPI_COMM_WORLD);
   ~Simulation();
+  // Its parts hold references to its own members (the ranks): it stays where it was made.
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
 
   // Advances one step. On failure (NaN, particle out of the domain, solver failure, wall
   // crossing) throws std::runtime_error naming the step, the time and the first offending
@@ -99,6 +102,9 @@ class Simulation {
   void advance();  // the step; step() adds what a failure on one of several ranks needs
   void checkHaloReach();  // and whether the next step starts with an exchange
   VectorView<Dim> xExchanged_;  // owned positions at the last exchange
+  // How far each owned particle may move from there (haloAllowances(), checkHaloReach).
+  std::vector<double> allowance_;
+  void haloAllowances();
   bool exchangeDue_ = true;
   long long exchanges_ = 0, rebalances_ = 0;
   static constexpr double kHaloReach = 2.0;  // partition cells in kernel supports (3.0: 50 exchanges instead of 88 in 300 steps of the dam break at L/80, 70 % more ghosts, the same wall time)

@@ -97,6 +97,62 @@ TEST(Decomposition, GhostsCompleteTheNeighbourLists2D) { expectGlobalNeighbours<
 TEST(Decomposition, GhostsCompleteTheNeighbourListsAcrossAPeriodicAxis2D) { expectGlobalNeighbours<2>(0.02, true); }
 TEST(Decomposition, GhostsCompleteTheNeighbourLists3D) { expectGlobalNeighbours<3>(0.05, false); }
 
+// Partition::allowance: after every particle moved up to its allowance from where the halo was made
+// (cells of 2 search radii, as Simulation uses them), the halo made before the moves still completes
+// every owned particle's neighbour list; moves of a whole cell do not keep it (the test can fail).
+// Each particle moves along a direction fixed by its global id, so every rank moves it the same way.
+template <int Dim>
+long long missedNeighbours(double dx, double moveFactor, bool cellMoves, long long* interior = nullptr) {
+  const Communicator comm;
+  const auto dom = unitDomain<Dim>(false);
+  const double radius = 3.0 * dx, cell = 2.0 * radius;
+  const ParticleSet<Dim> all = globalParticles<Dim>(dx);
+  ParticleSet<Dim> ps = test::share(all, comm);
+  Partition<Dim> partition(dom, cell, comm);
+  partition.balance(ps);
+  Halo<Dim> halo(comm);
+  halo.update(ps, partition);
+  long long deep = 0;
+  auto move = [&](ParticleSet<Dim>& set, std::size_t i) {
+    const double allowed = partition.allowance(&set.x(i, 0), radius);
+    deep += allowed > cell - radius;
+    std::mt19937 rng(static_cast<unsigned>(set.gid(i)));
+    std::normal_distribution<double> normal;
+    Vec<Dim> dir;
+    for (int d = 0; d < Dim; ++d) dir[d] = normal(rng);
+    const double step = moveFactor * (cellMoves ? cell : allowed) / std::sqrt(dot<Dim>(dir, dir));
+    for (int d = 0; d < Dim; ++d) set.x(i, d) = std::clamp(set.x(i, d) + step * dir[d], 0.0, 1.0 - 1e-12);
+  };
+  ParticleSet<Dim> allMoved = test::share(all, Communicator(MPI_COMM_SELF));  // a copy
+  for (std::size_t i = 0; i < allMoved.size(); ++i) move(allMoved, i);
+  deep = 0;
+  for (std::size_t a = 0; a < ps.nOwned; ++a) move(ps, a);
+  halo.refreshPositions(ps);
+  const NeighbourList ref = NeighbourSearch<Dim>::bruteForce(allMoved, dom, radius);
+  NeighbourSearch<Dim> search(dom, radius);
+  NeighbourList list;
+  search.build(ps, list);
+  long long missed = 0;
+  for (std::size_t a = 0; a < ps.nOwned; ++a) {
+    const GlobalId g = ps.gid(a);
+    std::set<GlobalId> mine;
+    for (std::size_t k = list.offsets(a); k < list.offsets(a + 1); ++k) mine.insert(ps.gid(list.indices(k)));
+    for (std::size_t k = ref.offsets(g); k < ref.offsets(g + 1); ++k) missed += !mine.count(allMoved.gid(ref.indices(k)));
+  }
+  if (interior) *interior = comm.sum(deep);
+  return comm.sum(missed);
+}
+
+TEST(Decomposition, MovesWithinTheAllowanceKeepEveryNeighbour2D) {
+  long long interior = 0;
+  EXPECT_EQ(missedNeighbours<2>(0.01, 0.999, false, &interior), 0);
+  EXPECT_GT(interior, 0);  // particles deep inside a rank's part take the larger allowance
+  if (Communicator().size() > 1) { EXPECT_GT(missedNeighbours<2>(0.01, 1.0, true), 0); }
+}
+TEST(Decomposition, MovesWithinTheAllowanceKeepEveryNeighbour3D) {
+  EXPECT_EQ(missedNeighbours<3>(0.04, 0.999, false), 0);
+}
+
 // refresh() brings the owners' new values to the ghosts, for any per-particle array.
 TEST(Decomposition, RefreshCopiesOwnersValuesToGhosts) {
   const Communicator comm;
