@@ -460,20 +460,25 @@ int run(const SceneInput& scene, const RunOptions& options) {
 
 int runScene(const SceneInput& scene, const RunOptions& options) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
-  // Distributed runs: rank 0 reports (errors still come from the rank that has them, on stderr).
+  // Distributed runs: rank 0 reports, progress and warnings included (a rank whose step fails says
+  // so itself, on the C stderr, as it ends the job: Simulation::step).
   struct Null : std::streambuf {
     int overflow(int c) override { return c; }
   } null;
   std::streambuf* const cout = std::cout.rdbuf();
-  if (!Communicator().root()) std::cout.rdbuf(&null);
-  try {
-    const int rc = scene.dimension == 3 ? run<3>(scene, options) : run<2>(scene, options);
-    std::cout.rdbuf(cout);
-    return rc;
-  } catch (...) {
-    std::cout.rdbuf(cout);
-    throw;
+  std::streambuf* const cerr = std::cerr.rdbuf();
+  if (!Communicator().root()) {
+    std::cout.rdbuf(&null);
+    std::cerr.rdbuf(&null);
   }
+  struct Restore {
+    std::streambuf *out, *err;
+    ~Restore() {
+      std::cout.rdbuf(out);
+      std::cerr.rdbuf(err);
+    }
+  } restore{cout, cerr};
+  return scene.dimension == 3 ? run<3>(scene, options) : run<2>(scene, options);
 }
 
 }  // namespace plunge

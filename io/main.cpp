@@ -2,6 +2,7 @@
 //   plunge run SCENE.xml [--output DIR] [--threads N] [--restart CHECKPOINT.h5] [--set "A/B/Name=VALUE"]...
 //   plunge check FILE.xml [--set ...]    validate and print the resolved list with its docs
 //   plunge --help                        usage and the complete input reference
+#include "core/Communicator.hpp"
 #include "io/ParameterTools.hpp"
 #include "io/Run.hpp"
 #include "io/Scene.hpp"
@@ -131,12 +132,15 @@ int main(int argc, char** argv) {
   int mpiArgc = 1;
   char** mpiArgv = argv;
   Tpetra::ScopeGuard scope(&mpiArgc, &mpiArgv);
+  // An error that reaches here is every rank's (the scene, the set-up, the collective output): rank
+  // 0 reports it. A rank whose step fails reports it itself and ends the job (Simulation::step).
+  const bool reports = plunge::Communicator().root();
   try {
     return dispatch(parse(argc, argv));
   } catch (const plunge::InputError& e) {
-    std::cerr << "plunge: " << e.what() << "\n";
+    if (reports) std::cerr << "plunge: " << e.what() << "\n";
   } catch (const std::exception& e) {
-    std::cerr << "plunge: error: " << e.what() << "\n";
+    if (reports) std::cerr << "plunge: error: " << e.what() << "\n";
   }
   return 1;
 }

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <sstream>
 #include <unordered_map>
@@ -410,7 +411,9 @@ void Simulation<Dim>::step() {
   try {
     advance();
   } catch (const std::exception& e) {
-    std::cerr << "plunge: rank " << comm_.rank() << " of " << comm_.size() << ": " << e.what() << std::endl;
+    // The C stream: the run's std::cerr reaches nothing on the ranks other than 0 (io/Run.cpp).
+    std::fprintf(stderr, "plunge: rank %d of %d: %s\n", comm_.rank(), comm_.size(), e.what());
+    std::fflush(stderr);
     MPI_Abort(comm_.comm(), 1);
   }
 }
