@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Run a study: a set of plunge cases from one study file, then compare them.
 
-    study.py STUDY.xml [--output DIR] [--jobs N] [--set PATH=VALUE]... [--only NAME,...]
+    study.py STUDY.xml [--output DIR] [--jobs N] [--set PATH=VALUE]... [--only NAME,...] [--ranks N]
                        [--threads N] [--force] [--retry-failed] [--analyse-only] [--list] [--plunge BINARY]
 
 The study file (NAME.study.xml) is a Teuchos XML ParameterList (examples/cylinder_entry/paper.study.xml):
@@ -14,7 +14,9 @@ The study file (NAME.study.xml) is a Teuchos XML ParameterList (examples/cylinde
                        (figures/NAME_QUANTITY.png), like the paper's figures per family of cases
 Every case runs `plunge run SCENE --output DIR/cases/NAME --set ...` with OMP_NUM_THREADS set so
 that the jobs share the machine's cores (the pressure solve is serial: N one-thread cases at once
-use N cores best). A case that finished (ok or failed) is skipped when the study runs again with
+use N cores best). --ranks N runs each case on N MPI ranks (mpirun; the pressure solve then uses N
+cores too: fewer, larger cases at once, each sooner done); a case's results do not depend on its
+ranks (to the solver's tolerance), so the ranks are not part of its command. A case that finished (ok or failed) is skipped when the study runs again with
 the same command (kept in cases/NAME/study_case.json: a case is known by its command, so after
 editing a scene file run it again with --force --only NAME; --retry-failed runs the failed ones
 again); an interrupted one continues from its last checkpoint (every case writes one every
@@ -143,9 +145,11 @@ class Case:
         self.fallback_steps = m.get("fallback_steps", 0)
         return True
 
-    def start(self, threads):
+    def start(self, threads, ranks=1):
         os.makedirs(self.dir, exist_ok=True)
         cmd = list(self.cmd)
+        if ranks > 1:
+            cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "--bind-to", "none", "-np", str(ranks)] + cmd
         checkpoint = os.path.join(self.dir, "checkpoint.h5")
         resumed = os.path.isfile(checkpoint) and self._same_command()
         if resumed:
@@ -192,7 +196,10 @@ class Case:
         if not ok:
             # "plunge: run failed at step N (t = ...): <where>" and the exception's last line (before
             # "last good state written ..."), or plunge's one-line error.
-            msgs = [l.strip() for l in self.tail if l.strip() and not l.startswith("t = ")]
+            # (mpirun's own report of the failed rank, after a line of dashes, is left out.)
+            tail = self.tail
+            banner = next((i for i, l in enumerate(tail) if l.startswith("-" * 20)), len(tail))
+            msgs = [l.strip() for l in tail[:banner] if l.strip() and not l.startswith("t = ")]
             failed = next((l for l in msgs if "run failed" in l or l.startswith("plunge: error")), "")
             last = [l for l in msgs if "last good state" not in l]
             reason = last[-1] if last else ""
@@ -204,17 +211,18 @@ class Case:
         return True
 
 
-def run_cases(cases, jobs, cores, threads_per_case=0):
+def run_cases(cases, jobs, cores, threads_per_case=0, ranks=1):
     pending = [c for c in cases if c.status == "pending"]
     running = []
     last = 0.0
     while pending or running:
         while pending and len(running) < jobs:
             c = pending.pop(0)
-            threads = threads_per_case or max(1, cores // min(jobs, len(pending) + len(running) + 1))
-            c.start(threads)
-            print(f"[study] {c.name}: {c.status} ({threads} thread{'s' if threads > 1 else ''}): {' '.join(c.cmd[2:])}",
-                  flush=True)
+            threads = threads_per_case or max(1, cores // (ranks * min(jobs, len(pending) + len(running) + 1)))
+            c.start(threads, ranks)
+            where = f"{ranks} ranks x " if ranks > 1 else ""
+            print(f"[study] {c.name}: {c.status} ({where}{threads} thread{'s' if threads > 1 else ''}): "
+                  f"{' '.join(c.cmd[2:])}", flush=True)
             running.append(c)
         for c in list(running):
             if c.poll():
@@ -308,8 +316,11 @@ def main():
     ap.add_argument("--retry-failed", action="store_true", help="run the cases that failed again (the others are kept)")
     ap.add_argument("--analyse-only", action="store_true", help="do not run; compare what has finished")
     ap.add_argument("--list", action="store_true", help="read the study file, list its cases and stop")
+    ap.add_argument("--ranks", type=int, default=1, help="MPI ranks per case (default 1: no mpirun)")
     ap.add_argument("--plunge", default=os.path.join(vc.ROOT, "build", "plunge"))
     a = ap.parse_args()
+    if a.ranks < 1:
+        raise StudyError(f"--ranks {a.ranks}: at least 1")
     out, common, specs, groups = read_study(a.study)
     out = a.output or out
     if a.list:
@@ -329,7 +340,7 @@ def main():
         c.finished()  # the status of what has run (the summary holds every case of the study)
     cases = [c for c in every if c.name in wanted]  # those this invocation runs
     cores = os.cpu_count() or 1
-    jobs = a.jobs or cores
+    jobs = a.jobs or max(1, cores // a.ranks)
     for c in cases:
         if a.force and not a.analyse_only:
             if os.path.isdir(c.dir):
@@ -347,7 +358,7 @@ def main():
         signal.signal(signal.SIGINT, interrupt)  # also when started in the background (SIGINT ignored)
         signal.signal(signal.SIGTERM, interrupt)
         try:
-            run_cases(cases, jobs, cores, a.threads)
+            run_cases(cases, jobs, cores, a.threads, a.ranks)
         except KeyboardInterrupt:
             # Each running case finishes its step, writes its checkpoint and stops.
             for c in cases:

@@ -24,7 +24,8 @@ rows = {r["case"]: r for r in csv.DictReader(open(os.path.join(out, "summary.csv
 ok &= vc.check("circle ran (status ok)", 0.0 if rows.get("circle", {}).get("status") == "ok" else 1.0, 0.5)
 thin = rows.get("too_thin", {})
 ok &= vc.check("too_thin reported failed with its message",
-               0.0 if thin.get("status") == "failed" and "thinner than the kernel support" in thin.get("error", "") else 1.0, 0.5)
+               0.0 if thin.get("status") == "failed" and "thinner than the kernel support" in thin.get("error", "")
+               and "-----" not in thin.get("error", "") else 1.0, 0.5)  # not mpirun's banner (--ranks)
 text = open(second).read()
 skipped = sum(f"[study] {n}: already" in text for n in ("circle", "too_thin"))
 ok &= vc.check("cases skipped by the second invocation (of 2)", 2 - skipped, 0.5)
