@@ -10,9 +10,9 @@
   <Parameter name="Name" type="string" value="cylinder_entry"/>
   <ParameterList name="Domain">
     <Parameter name="Dimension" type="int" value="2"/>
-    <!-- Room above and beside the tank for the splash (a particle that leaves the domain stops the run). -->
+    <!-- Room beside the tank; its lid keeps the splash in (a particle that leaves the domain stops the run). -->
     <Parameter name="Lower Corner" type="Array(double)" value="{-0.2, -0.23}"/>
-    <Parameter name="Upper Corner" type="Array(double)" value="{0.2, 0.6}"/>
+    <Parameter name="Upper Corner" type="Array(double)" value="{0.2, 0.65}"/>
   </ParameterList>
   <ParameterList name="Fluid">
     <Parameter name="Density" type="double" value="1000.0"/>
@@ -29,11 +29,13 @@
       </ParameterList>
       <ParameterList name="Tank">
         <Parameter name="Kind" type="string" value="Wall"/>
-        <!-- Side walls 12 D (0.3048 m) above the water: the splash falls back inside. -->
+        <!-- Closed 24 D (0.6096 m) above the water: at D/40 a drop of the circle's splash flew over
+             side walls 12 D high at t = 0.22 s and out of the domain; the lid is far above anything
+             the entry does (the water reaches 0.55 m at most), there only to keep the spray in. -->
         <Parameter name="Lower Corner" type="Array(double)" value="{-0.1016, -0.2032}"/>
-        <Parameter name="Upper Corner" type="Array(double)" value="{0.1016, 0.3048}"/>
+        <Parameter name="Upper Corner" type="Array(double)" value="{0.1016, 0.6096}"/>
         <Parameter name="Layers" type="int" value="3"/>
-        <Parameter name="Walled Faces" type="string" value="left right bottom"/>
+        <Parameter name="Walled Faces" type="string" value="left right bottom top"/>
       </ParameterList>
       <ParameterList name="Cylinder">
         <Parameter name="Kind" type="string" value="Body"/>

@@ -5,7 +5,7 @@
   <Parameter name="Name" type="string" value="tank_wide"/>
   <ParameterList name="Domain">
     <Parameter name="Lower Corner" type="Array(double)" value="{-0.25, -0.28}"/>
-    <Parameter name="Upper Corner" type="Array(double)" value="{0.25, 0.6}"/>
+    <Parameter name="Upper Corner" type="Array(double)" value="{0.25, 0.65}"/>
   </ParameterList>
   <ParameterList name="Geometry">
     <ParameterList name="Blocks">
@@ -15,7 +15,7 @@
       </ParameterList>
       <ParameterList name="Tank">
         <Parameter name="Lower Corner" type="Array(double)" value="{-0.1524, -0.254}"/>
-        <Parameter name="Upper Corner" type="Array(double)" value="{0.1524, 0.3048}"/>
+        <Parameter name="Upper Corner" type="Array(double)" value="{0.1524, 0.6096}"/>
       </ParameterList>
     </ParameterList>
   </ParameterList>
