@@ -530,25 +530,25 @@ void Simulation<Dim>::haloAllowances() {
   std::unordered_map<std::uint64_t, double> byCell;  // the allowance is the same across a cell
   for (std::size_t a = 0; a < ps_.nOwned; ++a) {
     const double* x = &ps_.x(a, 0);
-    auto it = byCell.find(partition_->key(x));
-    if (it == byCell.end()) it = byCell.emplace(partition_->key(x), partition_->allowance(x, R)).first;
+    const std::uint64_t cell = partition_->key(x);
+    auto it = byCell.find(cell);
+    if (it == byCell.end()) it = byCell.emplace(cell, partition_->allowance(x, R)).first;
     allowance_[a] = it->second;
   }
 }
 
 template <int Dim>
 void Simulation<Dim>::checkHaloReach() {
-  // Of the owned particles: the largest move since the exchange as a fraction of its allowance, the
-  // largest of (that move + two of this step's largest moves) likewise, and the largest step.
-  double worst = 0.0, step2 = 0.0;
-  std::size_t farthest = 0;
+  // This step's largest move over all ranks, then of the owned particles: the largest move since the
+  // exchange as a fraction of its allowance, and the largest of (that move + two such steps) likewise.
+  double step2 = 0.0;
   for (std::size_t a = 0; a < ps_.nOwned; ++a) {
     const Vec<Dim> inStep = domain_.separation(&ps_.x(a, 0), &x0_(a, 0));
     step2 = std::max(step2, dot<Dim>(inStep, inStep));
   }
-  double far[2] = {0.0, std::sqrt(step2)};  // then: the largest step over the ranks
-  comm_.max(&far[1], 1);
-  double nearing = 0.0;
+  const double largestStep = comm_.max(std::sqrt(step2));
+  double worst = 0.0, nearing = 0.0;
+  std::size_t farthest = 0;
   for (std::size_t a = 0; a < ps_.nOwned; ++a) {
     const Vec<Dim> moved = domain_.separation(&ps_.x(a, 0), &xExchanged_(a, 0));
     const double m = std::sqrt(dot<Dim>(moved, moved)) / allowance_[a];
@@ -556,7 +556,7 @@ void Simulation<Dim>::checkHaloReach() {
       worst = m;
       farthest = a;
     }
-    nearing = std::max(nearing, m + 2.0 * far[1] / allowance_[a]);
+    nearing = std::max(nearing, m + 2.0 * largestStep / allowance_[a]);
   }
   if (worst > 1.0) {
     std::ostringstream msg;
@@ -565,11 +565,10 @@ void Simulation<Dim>::checkHaloReach() {
         << " m): lower Time Stepping/CFL Factor or the time step";
     throw std::runtime_error(msg.str());
   }
-  far[0] = worst;
-  far[1] = nearing;
-  comm_.max(far, 2);
+  double due[2] = {worst, nearing};  // over the ranks
+  comm_.max(due, 2);
   const bool setUpNext = preconditionerReuse_ <= 1 || (step_ + 1) % preconditionerReuse_ == 0;  // next solve index
-  exchangeDue_ = far[1] > 1.0 || (setUpNext && far[0] > 0.25);
+  exchangeDue_ = due[1] > 1.0 || (setUpNext && due[0] > 0.25);
 }
 
 template <int Dim>

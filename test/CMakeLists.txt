@@ -322,12 +322,17 @@ plunge_rank_agreement(floating_cylinder examples/floating_cylinder/scene.xml 100
   --set "Pressure/Gradient Form=Corrected" --set "Pressure/Surface Gradient Form=Zero Ambient")
 # On several ranks a run reports once (rank 0): a scene error, and the progress lines (one per step
 # with Progress Interval 0, and one at the start).
-string(JOIN " " PLUNGE_MPIRUN_LINE ${PLUNGE_MPIRUN} ${PLUNGE_MPIRUN_FLAGS})
 add_test(NAME mpi:errors-reported-once
-  COMMAND sh -c "${PLUNGE_MPIRUN_LINE} -np 2 $<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/dam_break/scene.xml --output ${CMAKE_CURRENT_BINARY_DIR}/errors-once --set 'Geometry/Particle Spacing=0.0013' 2>&1 | grep -c 'must be a whole number'")
-set_tests_properties(mpi:errors-reported-once PROPERTIES LABELS params PASS_REGULAR_EXPRESSION "^1\n$")
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/count_lines.sh "must be a whole number" ${PLUNGE_MPIRUN} ${PLUNGE_MPIRUN_FLAGS}
+          -np 2 $<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/dam_break/scene.xml
+          --output ${CMAKE_CURRENT_BINARY_DIR}/errors-once --set "Geometry/Particle Spacing=0.0013")
+set_tests_properties(mpi:errors-reported-once PROPERTIES LABELS params PASS_REGULAR_EXPRESSION "^1\nexit status [1-9]\n$")
 add_test(NAME mpi:progress-reported-once
-  COMMAND sh -c "${PLUNGE_MPIRUN_LINE} -np 2 $<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/dam_break/scene.xml --output ${CMAKE_CURRENT_BINARY_DIR}/progress-once --threads 1 --set 'Time Stepping/Maximum Steps=5' --set 'Output/Progress Interval=0' 2>&1 | grep -c '^t = '")
-set_tests_properties(mpi:progress-reported-once PROPERTIES LABELS params PROCESSORS 2 PASS_REGULAR_EXPRESSION "^6\n$")
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/count_lines.sh "^t = " ${PLUNGE_MPIRUN} ${PLUNGE_MPIRUN_FLAGS}
+          -np 2 $<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/dam_break/scene.xml
+          --output ${CMAKE_CURRENT_BINARY_DIR}/progress-once --threads 1 --set "Time Stepping/Maximum Steps=5"
+          --set "Output/Progress Interval=0")
+set_tests_properties(mpi:progress-reported-once PROPERTIES LABELS params PROCESSORS 2
+  PASS_REGULAR_EXPRESSION "^6\nexit status 0\n$")
 # And a spinning sphere dropped into a small 3D tank over 30 steps (its body spans 2 and 3 ranks).
 plunge_rank_agreement(sphere_drop3d test/data/sphere_drop3d.xml 30)
