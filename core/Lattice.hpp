@@ -13,6 +13,16 @@
 //                       (cell volume 2 s^3 = dx^3), stretched per axis by at most s / (2 L) (4 % at
 //                       a box edge L of 10 dx) so that a box holds a whole number of steps;
 //                       12 nearest neighbours at sqrt(2) s = 1.12 dx, layers s = 0.79 dx apart.
+//   Close Packed Layers: 3D only: the same lattice turned so that its close-packed (111) planes are
+//                       horizontal (normal to z): triangle-lattice layers of edge a = 2^(1/6) dx, rows
+//                       c = a sqrt(3)/2 apart, layers a sqrt(2/3) = 0.92 dx apart, stacked A B C (each
+//                       layer over the hollows of the one below, shifted by (a/2, c/3)). A grid of
+//                       steps (a/2, c/3, a sqrt(2/3)) keeps the points whose y index j is the layer
+//                       index k mod 3 (mod 3) and whose x index i has i + (j - k mod 3)/3 + [k mod 3
+//                       = 1] even: one in six, cell volume 6 steps = dx^3. Fitted to a box: an even
+//                       number of x steps and a multiple of 3 y steps (6 along a periodic axis), both
+//                       stretched alike so that the layers stay equilateral (the counts whose
+//                       stretches differ least), whole layers (3 along a periodic z).
 #pragma once
 
 #include "core/Types.hpp"
@@ -25,9 +35,9 @@
 
 namespace plunge {
 
-enum class LatticeType { Square, Hexagonal, FaceCentredCubic };
+enum class LatticeType { Square, Hexagonal, FaceCentredCubic, ClosePackedLayers };
 
-LatticeType latticeTypeFromName(const std::string& name);  // "Square", "Hexagonal", "Face Centred Cubic"
+LatticeType latticeTypeFromName(const std::string& name);  // "Square", "Hexagonal", "Face Centred Cubic", "Close Packed Layers"
 std::vector<std::string> latticeNames();
 
 struct Lattice {
@@ -47,12 +57,19 @@ struct Lattice {
   // in 2D.
   static Lattice faceCentredCubic(double dx, const std::array<double, 3>& fit = {0.0, 0.0, 0.0},
                                   const std::array<bool, 3>& even = {false, false, false});
+  // Fitted as faceCentredCubic, with the step counts above (`periodic`: the pattern repeats across
+  // the box along that axis).
+  static Lattice closePackedLayers(double dx, const std::array<double, 3>& fit = {0.0, 0.0, 0.0},
+                                   const std::array<bool, 3>& periodic = {false, false, false});
 
-  // Whether only the grid points with an even index sum are lattice points.
+  // Whether only some grid points are lattice points (all but Square).
   bool staggered() const { return type != LatticeType::Square; }
-  // The volume each particle carries: the grid cell, twice that when staggered.
+  // The volume each particle carries: the grid cell times the grid points per lattice point.
   template <int Dim>
   double cellVolume() const;
+  // Whether the grid point of index i is a lattice point.
+  template <int Dim>
+  bool keeps(const std::array<long, Dim>& i) const;
 
   // Calls f(point) for every lattice point with origin `origin` inside [lo, hi) (per axis).
   template <int Dim, class F>
@@ -82,13 +99,30 @@ inline void Lattice::requireDimension() const {
     throw std::invalid_argument("Geometry/Lattice = Hexagonal is implemented in 2D only; use Face Centred Cubic in 3D");
   if (Dim != 3 && type == LatticeType::FaceCentredCubic)
     throw std::invalid_argument("Geometry/Lattice = Face Centred Cubic is implemented in 3D only; use Hexagonal in 2D");
+  if (Dim != 3 && type == LatticeType::ClosePackedLayers)
+    throw std::invalid_argument("Geometry/Lattice = Close Packed Layers is implemented in 3D only; use Hexagonal in 2D");
 }
 
 template <int Dim>
 inline double Lattice::cellVolume() const {
-  double v = staggered() ? 2.0 : 1.0;
+  double v = type == LatticeType::Square ? 1.0 : type == LatticeType::ClosePackedLayers ? 6.0 : 2.0;
   for (int d = 0; d < Dim; ++d) v *= step[d];
   return v;
+}
+
+template <int Dim>
+inline bool Lattice::keeps(const std::array<long, Dim>& i) const {
+  auto mod = [](long v, long m) { return ((v % m) + m) % m; };
+  if (type == LatticeType::Square) return true;
+  if (type == LatticeType::ClosePackedLayers && Dim == 3) {
+    const long layer = mod(i[Dim - 1], 3);  // A, B, C
+    if (mod(i[1] - layer, 3) != 0) return false;
+    const long row = (i[1] - layer) / 3;  // exact: i[1] - layer is a multiple of 3
+    return mod(i[0] + row + (layer == 1), 2) == 0;
+  }
+  long sum = 0;
+  for (int d = 0; d < Dim; ++d) sum += i[d];
+  return mod(sum, 2) == 0;
 }
 
 template <int Dim>
@@ -109,9 +143,7 @@ void Lattice::forEachPointIn(const Vec<Dim>& origin, const Vec<Dim>& lo, const V
   }
   i = first;
   while (true) {
-    long sum = 0;
-    for (int d = 0; d < Dim; ++d) sum += i[d];
-    if (!staggered() || sum % 2 == 0) {
+    if (keeps<Dim>(i)) {
       const Vec<Dim> o = offset<Dim>(i);
       Vec<Dim> p;
       bool inside = true;

@@ -170,7 +170,9 @@ RCP<const ParameterList> sceneValidParameters() {
             "a column, fitted by under 1 % to the first fluid box (whole rows, its exact area), volume "
             "= cell area each; Face Centred Cubic (3D): the close-packed lattice in its cube axes, layers "
             "0.79 dx apart, fitted to the first fluid box (an even number of steps along a periodic axis, "
-            "which that box must span), volume dx^3 each. On the staggered lattices "
+            "which that box must span), volume dx^3 each; Close Packed Layers (3D): the same lattice with its "
+            "close-packed planes horizontal (triangle-lattice layers 0.92 dx apart, stacked A B C), fitted "
+            "likewise. On the staggered lattices "
             "particles sit in the hollows of the layer below, which keeps layers at rest from sliding "
             "(examples/hydrostatic_tank)",
             oneOf(latticeNames()));

@@ -53,6 +53,7 @@ Lattice sceneLattice(const ParameterList& scene, const std::array<bool, 3>& peri
     for (int d = 0; d < lo.size() && d < 3; ++d) fit[d] = hi[d] - lo[d];
   }
   if (type == LatticeType::Hexagonal) return Lattice::hexagonal(dx, fit[0], fit[1]);
+  if (type == LatticeType::ClosePackedLayers) return Lattice::closePackedLayers(dx, fit, periodic);
   return Lattice::faceCentredCubic(dx, fit, periodic);
 }
 

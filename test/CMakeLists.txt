@@ -123,6 +123,10 @@ add_test(NAME check:fcc-lattice-2d-fails
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> check ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/scene.xml --set "Geometry/Lattice=Face Centred Cubic")
 set_tests_properties(check:fcc-lattice-2d-fails PROPERTIES LABELS params
   PASS_REGULAR_EXPRESSION "Face Centred Cubic is implemented in 3D only.*exit status [1-9]")
+add_test(NAME check:close-packed-layers-2d-fails
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> check ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/scene.xml --set "Geometry/Lattice=Close Packed Layers")
+set_tests_properties(check:close-packed-layers-2d-fails PROPERTIES LABELS params
+  PASS_REGULAR_EXPRESSION "Close Packed Layers is implemented in 3D only.*exit status [1-9]")
 add_test(NAME check:fcc-lattice-periodic-box-must-span
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> check ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/tank3d.xml --set "Domain/Periodic=x")
 set_tests_properties(check:fcc-lattice-periodic-box-must-span PROPERTIES LABELS params

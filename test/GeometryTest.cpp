@@ -3,8 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <set>
+#include <vector>
 
 using namespace plunge;
 
@@ -118,26 +121,20 @@ TEST(Geometry, LatticeNeighbourOffsetsMatchAFilledBox) {
   }
 }
 
-// Face-centred cubic lattice fitted to a box: the box's volume to half a particle, steps within 4 %
-// of dx / 2^(1/3), every interior particle with its 12 nearest neighbours at sqrt(2) step, wall
-// layers that continue the lattice without overlaps, and neighbour offsets as in the filled box.
-TEST(Geometry, FaceCentredCubicLatticeFillsTheBoxAndWallsContinueIt) {
-  const double dx = 0.02;
-  const Vec<3> lo{0.0, 0.0, 0.0}, hi{0.3, 0.25, 0.2};
-  const Lattice lattice = Lattice::faceCentredCubic(dx, {hi[0], hi[1], hi[2]});
-  const double s0 = dx / std::cbrt(2.0);
-  for (int d = 0; d < 3; ++d) {
-    EXPECT_NEAR(lattice.step[d], s0, 0.04 * s0);
-    EXPECT_NEAR(hi[d] / lattice.step[d], std::round(hi[d] / lattice.step[d]), 1e-9);  // whole steps
-  }
-  const auto fluid = fillBox<3>(lo, hi, lattice);
-  EXPECT_NEAR(fluid.size() * lattice.cellVolume<3>(), hi[0] * hi[1] * hi[2], 0.5 * lattice.cellVolume<3>() + 1e-15);
+namespace {
+double distance3(const Vec<3>& p, const Vec<3>& q) { return std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]); }
+
+// The 3D close-packed lattices filled into the box [0, hi) with wall layers on all faces but the top
+// (y = hi[1] side open): every particle away from the open side and the outer wall layers has 12
+// nearest neighbours at `edge` and none nearer (the walls continue the lattice without overlaps), and
+// the lattice's neighbour offsets are those of a particle in the middle of the box.
+void expectCloseLatticeFillsTheBox(const Lattice& lattice, const Vec<3>& hi, double edge) {
+  const double dx = lattice.dx;
+  const auto fluid = fillBox<3>({0.0, 0.0, 0.0}, hi, lattice);
   BoxFaces<3> faces = {{{true, true}, {true, false}, {true, true}}};  // all but the top
-  const auto walls = wallLayers<3>(lo, {hi[0], 0.3, hi[2]}, lattice, 3, faces);
+  const auto walls = wallLayers<3>({0.0, 0.0, 0.0}, {hi[0], hi[1] + 0.05, hi[2]}, lattice, 3, faces);
   std::vector<Vec<3>> all = fluid;
   all.insert(all.end(), walls.begin(), walls.end());
-  const double edge = std::sqrt(2.0) * s0;
-  auto dist = [](const Vec<3>& p, const Vec<3>& q) { return std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]); };
   for (const auto& p : all) {
     bool interior = true;
     for (int d = 0; d < 3; ++d) interior = interior && p[d] > -2 * dx && p[d] < hi[d] + 2 * dx;
@@ -145,7 +142,7 @@ TEST(Geometry, FaceCentredCubicLatticeFillsTheBoxAndWallsContinueIt) {
     double nearest = 1e9;
     int edges = 0;
     for (const auto& q : all) {
-      const double r = dist(p, q);
+      const double r = distance3(p, q);
       if (r == 0.0) continue;
       nearest = std::min(nearest, r);
       edges += r < 1.05 * edge;
@@ -154,22 +151,92 @@ TEST(Geometry, FaceCentredCubicLatticeFillsTheBoxAndWallsContinueIt) {
     ASSERT_EQ(edges, 12) << "not twelve neighbours at " << p[0] << ", " << p[1] << ", " << p[2];
   }
   const double R = 2.95 * dx;
-  const Vec<3> centre{0.15, 0.125, 0.1};
+  const Vec<3> centre{0.5 * hi[0], 0.5 * hi[1], 0.5 * hi[2]};
   std::size_t c = 0;
   for (std::size_t i = 0; i < fluid.size(); ++i)
-    if (dist(fluid[i], centre) < dist(fluid[c], centre)) c = i;
+    if (distance3(fluid[i], centre) < distance3(fluid[c], centre)) c = i;
   std::multiset<long> box, offsets;
   for (const auto& q : fluid) {
-    const double r = dist(q, fluid[c]);
+    const double r = distance3(q, fluid[c]);
     if (r > 0.0 && r < R) box.insert(std::lround(r / dx * 1e4));
   }
   lattice.forEachNeighbour<3>(R, [&](double r) { offsets.insert(std::lround(r / dx * 1e4)); });
   EXPECT_EQ(box, offsets);
+}
+
+// Whole multiples of `multiple` steps of `lattice` along axis d of a box edge L.
+void expectStepMultiple(const Lattice& lattice, double L, int d, int multiple) {
+  const double n = L / lattice.step[d] / multiple;
+  EXPECT_NEAR(n, std::round(n), 1e-9) << "axis " << d << ": " << L / lattice.step[d] << " steps";
+}
+}  // namespace
+
+// Face-centred cubic lattice fitted to a box: the box's volume to half a particle, steps within 4 %
+// of dx / 2^(1/3), every interior particle with its 12 nearest neighbours at sqrt(2) step, wall
+// layers that continue the lattice without overlaps, and neighbour offsets as in the filled box.
+TEST(Geometry, FaceCentredCubicLatticeFillsTheBoxAndWallsContinueIt) {
+  const double dx = 0.02;
+  const Vec<3> hi{0.3, 0.25, 0.2};
+  const Lattice lattice = Lattice::faceCentredCubic(dx, {hi[0], hi[1], hi[2]});
+  const double s0 = dx / std::cbrt(2.0);
+  for (int d = 0; d < 3; ++d) {
+    EXPECT_NEAR(lattice.step[d], s0, 0.04 * s0);
+    expectStepMultiple(lattice, hi[d], d, 1);
+  }
+  const auto fluid = fillBox<3>({0.0, 0.0, 0.0}, hi, lattice);
+  EXPECT_NEAR(fluid.size() * lattice.cellVolume<3>(), hi[0] * hi[1] * hi[2], 0.5 * lattice.cellVolume<3>() + 1e-15);
+  expectCloseLatticeFillsTheBox(lattice, hi, std::sqrt(2.0) * s0);
   // A periodic axis gets an even number of steps, so the pattern repeats across the period.
   const Lattice periodic = Lattice::faceCentredCubic(dx, {hi[0], hi[1], hi[2]}, {true, true, false});
-  for (int d = 0; d < 2; ++d) {
-    const double n = hi[d] / periodic.step[d];
-    EXPECT_NEAR(n, 2.0 * std::round(n / 2.0), 1e-9) << "axis " << d;
-  }
+  for (int d = 0; d < 2; ++d) expectStepMultiple(periodic, hi[d], d, 2);
   EXPECT_THROW(fillBox<2>({0, 0}, {1, 1}, Lattice::faceCentredCubic(dx)), std::invalid_argument);
+}
+
+// The same lattice with its close-packed planes horizontal: triangle-lattice layers of edge
+// a = 2^(1/6) dx stacked A B C at a sqrt(2/3), fitted to the box (an even number of x steps, a
+// multiple of 3 y steps, whole layers; the periodic multiples 2, 6, 3), volume dx^3 a particle. Each
+// layer holds every point of its class once: the box holds its volume to a row of particles (the
+// classes of the last incomplete A B C period differ by one row per layer). Every particle sits over
+// a hollow of the layer below: its three nearest neighbours there at a, none right below.
+TEST(Geometry, ClosePackedLayersFillTheBoxAndWallsContinueThem) {
+  const double dx = 0.02;
+  const Vec<3> hi{0.3, 0.25, 0.2};
+  const Lattice lattice = Lattice::closePackedLayers(dx, {hi[0], hi[1], hi[2]});
+  const double a = dx * std::pow(2.0, 1.0 / 6.0);
+  const std::array<double, 3> step0{a / 2, a * std::sqrt(3.0) / 6, a * std::sqrt(2.0 / 3.0)};
+  const std::array<int, 3> multiple{2, 3, 1};
+  for (int d = 0; d < 3; ++d) {
+    EXPECT_NEAR(lattice.step[d], step0[d], 0.08 * step0[d]) << "axis " << d;
+    expectStepMultiple(lattice, hi[d], d, multiple[d]);
+  }
+  // x and y stretched alike, as near as whole step counts of this box allow (28 and 39 steps: -4.5 %
+  // and -1.1 %; the counts nearest each edge alone, 26 and 39, would stretch by +2.8 and -1.1 %).
+  EXPECT_NEAR(lattice.step[0] / step0[0], lattice.step[1] / step0[1], 0.04);
+  // A box of whole rows (13 a by 15 c) keeps the layers exactly equilateral, unstretched; a box along
+  // one horizontal axis only stretches the other alike.
+  const Lattice exact = Lattice::closePackedLayers(dx, {13 * a, 15 * std::sqrt(3.0) / 2 * a, hi[2]});
+  for (int d = 0; d < 2; ++d) EXPECT_NEAR(exact.step[d], step0[d], 1e-12 * step0[d]) << "axis " << d;
+  const Lattice alongX = Lattice::closePackedLayers(dx, {hi[0], 0.0, hi[2]});
+  EXPECT_NEAR(alongX.step[0] / step0[0], alongX.step[1] / step0[1], 1e-12);
+  EXPECT_NEAR(lattice.cellVolume<3>(), dx * dx * dx, 0.1 * dx * dx * dx);
+  const auto fluid = fillBox<3>({0.0, 0.0, 0.0}, hi, lattice);
+  const double row = hi[0] / a;  // particles in a row
+  EXPECT_NEAR(fluid.size() * lattice.cellVolume<3>(), hi[0] * hi[1] * hi[2], (row + 1) * lattice.cellVolume<3>());
+  // Layers: horizontal planes lattice.step[2] apart, each particle over a hollow of the one below.
+  const double layer = lattice.step[2];
+  for (const auto& p : fluid) {
+    if (p[2] < layer || p[0] < 2 * dx || p[0] > hi[0] - 2 * dx || p[1] < 2 * dx || p[1] > hi[1] - 2 * dx) continue;
+    int below = 0;
+    for (const auto& q : fluid) {
+      if (std::abs(q[2] - (p[2] - layer)) > 1e-9) continue;
+      ASSERT_GT(std::hypot(q[0] - p[0], q[1] - p[1]), 0.5 * a) << "a particle right below " << p[0] << ", " << p[1];
+      below += distance3(p, q) < 1.05 * a;
+    }
+    ASSERT_EQ(below, 3) << "not over a hollow at " << p[0] << ", " << p[1] << ", " << p[2];
+  }
+  expectCloseLatticeFillsTheBox(lattice, hi, a);
+  const Lattice periodic = Lattice::closePackedLayers(dx, {hi[0], hi[1], hi[2]}, {true, true, true});
+  for (int d = 0; d < 3; ++d) expectStepMultiple(periodic, hi[d], d, std::array<int, 3>{2, 6, 3}[d]);
+  EXPECT_THROW(fillBox<2>({0, 0}, {1, 1}, Lattice::closePackedLayers(dx)), std::invalid_argument);
+  EXPECT_EQ(latticeTypeFromName("Close Packed Layers"), LatticeType::ClosePackedLayers);
 }
