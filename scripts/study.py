@@ -32,6 +32,7 @@ import argparse
 import csv
 import json
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -122,6 +123,22 @@ def read_study(path):
     return top.get("Output", "output/study"), sets_of(root, "Study"), cases, groups
 
 
+def failure_message(tail, rc):
+    """What a failed run says, from the last lines of its output: "plunge: run failed at step N (t =
+    ...): <where>" and the exception's last line (before "last good state written ..."), plunge's
+    one-line error, or on MPI ranks the first rank's "plunge: rank R of N: <what>" (the step's failure
+    on every rank is the same collective one). mpirun's own report of the failed rank (after a line of
+    dashes) and Open MPI's log lines ("[host:pid] [[job,vpid],rank] ...") are left out."""
+    banner = next((i for i, l in enumerate(tail) if l.startswith("-" * 20)), len(tail))
+    msgs = [l.strip() for l in tail[:banner]
+            if l.strip() and not l.startswith("t = ") and not re.match(r"\[[^\]]*\] \[\[", l)]
+    failed = next((l for l in msgs if "run failed" in l or l.startswith("plunge: error")
+                   or l.startswith("plunge: rank ")), "")
+    last = [l for l in msgs if "last good state" not in l and not l.startswith("plunge: rank ")]
+    reason = last[-1] if last and not failed.startswith("plunge: rank ") else ""
+    return " ".join(dict.fromkeys(p for p in (failed, reason) if p)) + f" (exit status {rc})"
+
+
 class Case:
     def __init__(self, name, scene, sets, out, plunge):
         self.name, self.scene, self.sets = name, scene, sets
@@ -194,16 +211,7 @@ class Case:
         self.status = "ok" if ok else "failed"
         self.fallback_steps = vc.parse_run_log("\n".join(self.tail))["fallback_steps"]
         if not ok:
-            # "plunge: run failed at step N (t = ...): <where>" and the exception's last line (before
-            # "last good state written ..."), or plunge's one-line error.
-            # (mpirun's own report of the failed rank, after a line of dashes, is left out.)
-            tail = self.tail
-            banner = next((i for i, l in enumerate(tail) if l.startswith("-" * 20)), len(tail))
-            msgs = [l.strip() for l in tail[:banner] if l.strip() and not l.startswith("t = ")]
-            failed = next((l for l in msgs if "run failed" in l or l.startswith("plunge: error")), "")
-            last = [l for l in msgs if "last good state" not in l]
-            reason = last[-1] if last else ""
-            self.error = " ".join(dict.fromkeys(p for p in (failed, reason) if p)) + f" (exit status {rc})"
+            self.error = failure_message(self.tail, rc)
         with open(self.marker, "w") as f:
             json.dump({"cmd": self.cmd, "status": self.status, "error": self.error, "wall_s": self.wall_s,
                        "fallback_steps": self.fallback_steps}, f)

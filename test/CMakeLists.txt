@@ -264,6 +264,9 @@ add_test(NAME verify:cylinder_entry-study-ranks
   COMMAND sh -c "rm -rf $0 && /usr/bin/python3 $1/scripts/study.py $1/test/data/entry.study.xml --output $0 --plunge $2 --ranks 2 > $0.first.log 2>&1; /usr/bin/python3 $1/scripts/study.py $1/test/data/entry.study.xml --output $0 --plunge $2 --ranks 2 > $0.second.log 2>&1; grep -q 'circle: running (2 ranks' $0.first.log && /usr/bin/python3 $1/test/entry_study_check.py $0 $0.second.log"
           ${PLUNGE_ENTRY_STUDY}-ranks ${PROJECT_SOURCE_DIR} $<TARGET_FILE:plunge>)
 set_tests_properties(verify:cylinder_entry-study-ranks PROPERTIES LABELS verification TIMEOUT 600 PROCESSORS 2)
+# What the study's summary says of a failed case (scripts/study.py failure_message), on one process and on ranks.
+add_test(NAME unit:study-failure-message COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_failure_message_check.py)
+set_tests_properties(unit:study-failure-message PROPERTIES LABELS unit)
 # The paper's von Karman model of the sphere's entry (scripts/von_karman.py, Eqs. 17-24): closed
 # form against integration, momentum shared with the added mass, the added mass past the equator.
 add_test(NAME model:von_karman COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/von_karman_check.py)
