@@ -327,13 +327,15 @@ double Simulation<Dim>::chooseTimeStep() const {
   // Land exactly on t = 0 (the end of settling) and on the end time.
   const double left = (settling() ? 0.0 : endTime_) - time_;
   if (left > 0.0 && dt > left * (1.0 - 1e-9)) return left;
-  if (dt < ts.get<double>("Minimum Time Step")) {
-    const auto [fastest, umax] = ps_.fastest();
+  if (dt < ts.get<double>("Minimum Time Step")) {  // every rank here: dt is reduced over them
+    const auto [fastest, u] = ps_.fastest();
+    const double umax = comm_.max(u);
+    const double gid = comm_.max(ps_.nOwned > 0 && u == umax ? double(ps_.gid(fastest)) : -1.0);
     std::ostringstream msg;
     msg << "step " << step_ + 1 << " (t = " << time_ << " s): the time step collapsed to " << dt
-        << " s, below Time Stepping/Minimum Time Step; the fastest particle is " << fastest << " (global id "
-        << ps_.gid(fastest) << ") at speed " << umax << " m/s: the run has gone unstable";
-    throw std::runtime_error(msg.str());
+        << " s, below Time Stepping/Minimum Time Step; the fastest particle (global id "
+        << static_cast<long long>(gid) << ") moves at " << umax << " m/s: the run has gone unstable";
+    throw CollectiveFailure(msg.str());
   }
   return dt;
 }
@@ -411,6 +413,14 @@ void Simulation<Dim>::step() {
   // One rank's failure cannot be met by the others mid-step (they wait in a collective): it ends the job.
   try {
     advance();
+  } catch (const CollectiveFailure& e) {
+    if (comm_.rank() == 0) {
+      std::fprintf(stderr, "plunge: %s\n", e.what());
+      std::fflush(stderr);
+      MPI_Abort(comm_.comm(), 1);
+    }
+    MPI_Barrier(comm_.comm());  // rank 0 reports and ends the job
+    MPI_Abort(comm_.comm(), 1);
   } catch (const std::exception& e) {
     // The C stream: the run's std::cerr reaches nothing on the ranks other than 0 (io/Run.cpp).
     std::fprintf(stderr, "plunge: rank %d of %d: %s\n", comm_.rank(), comm_.size(), e.what());

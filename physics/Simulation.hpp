@@ -25,6 +25,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,12 @@ struct StepDiagnostics {
   double bodyKE = 0, bodyPE = 0;  // all rigid bodies: translation + rotation, -M g . R
   StepTimings timings;  // each phase's largest time over the ranks
   std::string ppeFallback;  // non-empty: the PPE's first solver failed and the fallback solved it
+};
+
+// A failure that every rank meets in the same step, from values reduced over the ranks (the time
+// step collapsing): reported once, by rank 0.
+struct CollectiveFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 template <int Dim>
@@ -54,6 +61,8 @@ class Simulation {
   // Advances one step. On failure (NaN, particle out of the domain, solver failure, wall
   // crossing) throws std::runtime_error naming the step, the time and the first offending
   // particle, and leaves the particles at the last good state (the start of the step).
+  // On several ranks a failure ends the job (MPI_Abort) after the failing rank says why; a failure
+  // every rank finds together (CollectiveFailure) is said by rank 0 alone.
   void step();
 
   double time() const { return time_; }

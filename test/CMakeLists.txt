@@ -334,6 +334,14 @@ add_test(NAME mpi:errors-reported-once
           -np 2 $<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/dam_break/scene.xml
           --output ${CMAKE_CURRENT_BINARY_DIR}/errors-once --set "Geometry/Particle Spacing=0.0013")
 set_tests_properties(mpi:errors-reported-once PROPERTIES LABELS params PASS_REGULAR_EXPRESSION "^1\nexit status [1-9]\n$")
+# A failure every rank meets together (the time step collapsing) is said once, by rank 0, with the
+# fastest particle over all ranks.
+add_test(NAME mpi:collapse-reported-once
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/count_lines.sh "time step collapsed" ${PLUNGE_MPIRUN} ${PLUNGE_MPIRUN_FLAGS}
+          -np 2 $<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/dam_break/scene.xml
+          --output ${CMAKE_CURRENT_BINARY_DIR}/collapse-once --threads 1 --set "Time Stepping/Minimum Time Step=0.5")
+set_tests_properties(mpi:collapse-reported-once PROPERTIES LABELS params PROCESSORS 2
+  PASS_REGULAR_EXPRESSION "^1\nexit status [1-9]\n$")
 add_test(NAME mpi:progress-reported-once
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/count_lines.sh "^t = " ${PLUNGE_MPIRUN} ${PLUNGE_MPIRUN_FLAGS}
           -np 2 $<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/dam_break/scene.xml
