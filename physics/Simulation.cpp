@@ -417,9 +417,9 @@ void Simulation<Dim>::step() {
     if (comm_.rank() == 0) {
       std::fprintf(stderr, "plunge: %s\n", e.what());
       std::fflush(stderr);
-      MPI_Abort(comm_.comm(), 1);
+    } else {
+      MPI_Barrier(comm_.comm());  // until rank 0, having reported, ends the job
     }
-    MPI_Barrier(comm_.comm());  // rank 0 reports and ends the job
     MPI_Abort(comm_.comm(), 1);
   } catch (const std::exception& e) {
     // The C stream: the run's std::cerr reaches nothing on the ranks other than 0 (io/Run.cpp).
