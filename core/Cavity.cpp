@@ -33,9 +33,11 @@ CavityMeasure<Dim> measureCavity(const ParticleSet<Dim>& ps, const CavitySetting
   std::vector<std::uint8_t> grid(total, Air);
   CavityMeasure<Dim> m;
   const double r2 = s.wetRadius * s.wetRadius;
-  // The fraction of a particle's cell (edge V^(1/Dim)) above the surface.
+  // The fraction of a particle's cell above the surface: a fluid particle's cell is a layer high, a
+  // body particle's V^(1/Dim).
+  const double layer = s.layerSpacing > 0 ? s.layerSpacing : s.spacing;
   auto above = [&](std::size_t a) {
-    const double edge = std::pow(ps.volume(a), 1.0 / Dim);
+    const double edge = ps.kindOf(a) == ParticleKind::Fluid && layer > 0 ? layer : std::pow(ps.volume(a), 1.0 / Dim);
     return std::clamp((ps.x(a, V) - s.surfaceLevel) / edge + 0.5, 0.0, 1.0);
   };
   // Stamp every owned particle's wet-radius ball: a cell takes the largest kind that reaches it.
@@ -93,10 +95,14 @@ CavityMeasure<Dim> measureCavity(const ParticleSet<Dim>& ps, const CavitySetting
   std::vector<int> label(total, -1);
   std::vector<long> queue;  // the cells of the component being labelled
   const double cellVolume = std::pow(s.cell, Dim);
-  // The boundary correction: each air boundary lies (wet radius - spacing / 2) beyond the cells, so
-  // each boundary face adds that times the face's area.
+  // The boundary correction: each air boundary lies (wet radius - inset) beyond the cells, the inset
+  // half a spacing across a side boundary and half a layer across a horizontal one (faces normal to
+  // the vertical), so each boundary face adds that times the face's area.
   const double shift = s.spacing > 0 ? s.wetRadius - 0.5 * s.spacing : 0.0;
-  const double faceVolume = shift * std::pow(s.cell, Dim - 1);
+  const double shiftV = s.spacing > 0 ? s.wetRadius - 0.5 * layer : 0.0;
+  const double face = std::pow(s.cell, Dim - 1);
+  // faces[0]: side faces, faces[1]: faces normal to the vertical.
+  auto boundaryVolume = [&](const std::array<long, 2>& faces) { return (faces[0] * shift + faces[1] * shiftV) * face; };
   long bestAttached = 0;
   std::vector<long> widthLo(n[V], -1), widthHi(n[V], -1);
   std::vector<unsigned char> atmosphereCell(total, 0);
@@ -106,7 +112,8 @@ CavityMeasure<Dim> measureCavity(const ParticleSet<Dim>& ps, const CavitySetting
     queue.assign(1, start);
     label[start] = id;
     bool atmosphere = false, touchesBody = false, touchesBodyBelow = false;
-    long top = start, faces = 0, facesBelow = 0;  // faces towards wet or solid cells
+    long top = start;
+    std::array<long, 2> faces{}, facesBelow{};  // faces towards wet or solid cells (side, vertical)
     for (std::size_t q = 0; q < queue.size(); ++q) {
       const long c = queue[q];
       const long iv = (c / stride[V]) % n[V];
@@ -123,8 +130,8 @@ CavityMeasure<Dim> measureCavity(const ParticleSet<Dim>& ps, const CavitySetting
             touchesBodyBelow = touchesBodyBelow || below;
           }
           if (grid[nb] != Air) {
-            ++faces;
-            if (below) ++facesBelow;
+            ++faces[d == V];
+            if (below) ++facesBelow[d == V];
           }
           if (grid[nb] != Air || label[nb] >= 0) continue;
           label[nb] = id;
@@ -134,7 +141,7 @@ CavityMeasure<Dim> measureCavity(const ParticleSet<Dim>& ps, const CavitySetting
     }
     const long count = static_cast<long>(queue.size());
     if (atmosphere) {
-      m.openVolume += facesBelow * faceVolume;
+      m.openVolume += boundaryVolume(facesBelow);
       m.connected = m.connected || touchesBodyBelow;  // the body touches the atmosphere below the surface
       for (const long c : queue) {
         atmosphereCell[c] = 1;
@@ -149,9 +156,9 @@ CavityMeasure<Dim> measureCavity(const ParticleSet<Dim>& ps, const CavitySetting
     }
     if (count < s.minBubbleCells) continue;
     ++m.bubbles;
-    m.closedVolume += count * cellVolume + faces * faceVolume;
+    m.closedVolume += count * cellVolume + boundaryVolume(faces);
     if (!touchesBody) continue;
-    m.attachedVolume += count * cellVolume + faces * faceVolume;
+    m.attachedVolume += count * cellVolume + boundaryVolume(faces);
     if (count > bestAttached) {
       bestAttached = count;
       for (int d = 0; d < Dim; ++d) m.sealPoint[d] = centreOf(top, d);
@@ -172,14 +179,14 @@ CavityMeasure<Dim> measureCavity(const ParticleSet<Dim>& ps, const CavitySetting
     m.axisLevel = std::numeric_limits<double>::quiet_NaN();
     for (long k = iv + 1; iv >= 0 && k < n[V]; ++k)
       if (atmosphereCell[column + k * stride[V]]) {
-        m.axisLevel = s.lo[V] + k * s.cell - shift - s.surfaceLevel;  // the cell's lower face, corrected
+        m.axisLevel = s.lo[V] + k * s.cell - shiftV - s.surfaceLevel;  // the cell's lower face, corrected
         break;
       }
   }
   // The same boundary shift for the cavity's width (two boundaries) and bottom (one).
   for (long iv = 0; iv < n[V]; ++iv)
     if (widthLo[iv] >= 0) m.width = std::max(m.width, (widthHi[iv] - widthLo[iv] + 1) * s.cell + 2 * shift);
-  if (m.openVolume > 0) m.bottom += 0.5 * s.cell + shift;  // from the lowest cell's centre to its boundary
+  if (m.openVolume > 0) m.bottom += 0.5 * s.cell + shiftV;  // from the lowest cell's centre to its boundary
   return m;
 }
 

@@ -23,10 +23,12 @@
 //   body below       the body particles' volume below it: incompressibility makes the air below the
 //                    surface plus the body below it equal the water raised above it.
 // Volumes of air count whole cells plus, along each face between an air cell and a wet or solid one,
-// (wet radius - spacing / 2) x the face: the particles nearest an air region sit half a spacing
-// inside the water, so the wet radius moves every air boundary that much less half a spacing into
-// the air (exact for a flat boundary). The particles' volumes count the fraction of their cell
-// (spacing V^(1/Dim)) above or below the surface.
+// (wet radius - inset) x the face: the particles nearest an air region sit half a spacing inside the
+// water (half the layer spacing below a horizontal boundary), so the wet radius moves every air
+// boundary that much less the inset into the air (exact for a flat boundary). The particles' volumes
+// count the fraction of their cell above or below the surface: a fluid particle's cell is a layer
+// spacing high (the lattice's rows or layers: 0.93 dx on the hexagonal lattice), a body particle's
+// V^(1/Dim).
 // Areas in 2D, volumes in 3D (per metre of depth in 2D). The vertical axis is the last one.
 #pragma once
 
@@ -45,6 +47,7 @@ struct CavitySettings {
   double cell = 0.0;          // cell size [m]
   double wetRadius = 0.0;     // [m]
   double spacing = 0.0;       // particle spacing [m] (the boundary correction; 0: none)
+  double layerSpacing = 0.0;  // the lattice's vertical step: its rows or layers [m] (0: spacing)
   int body = 0;               // the body whose cavity is measured
   int minBubbleCells = 4;     // smaller closed components are holes between particles, not bubbles
 };

@@ -8,7 +8,10 @@ Each run writes OUT_DIR/ranksK; the last snapshots are compared particle by part
 id) against the one-rank run. The runs differ only in the order of floating-point sums and in how
 the distributed preconditioner is applied, so they agree to about the pressure solver's tolerance
 (Linear Solver/Solver Parameters/Convergence Tolerance, read from the scene as run): the targets
-are |p - p1|max <= tol |p1|max, |u - u1|max <= tol |u1|max and |x - x1|max <= tol dx. Prints one
+are |p - p1|max <= tol |p1|max, |u - u1|max <= tol |u1|max and |x - x1|max <= tol max(dx, U T)
+(positions integrate the velocities: U the largest one-rank particle speed at the end, T the
+simulated time, settling included: on 3 ranks the spinning entry at D/12, U T = 15 dx after 100
+steps, had a particle 1.9e-7 dx from its one-rank place, with tol 1e-7). Prints one
 PASS/FAIL line per rank count and quantity; exit status 1 on any failure (a run that fails too).
 --restart 60:2:3 adds a run that writes a checkpoint at step 60 on 2 ranks and is continued from it
 to the last step on 3, compared like the others (a checkpoint does not depend on the ranks).
@@ -95,6 +98,8 @@ def main():
     tol = vc.read_param(ref_dir, "Convergence Tolerance", within="Solver Parameters")
     dx = vc.read_param(ref_dir, "Particle Spacing")
     ref = snaps[a.ranks[0]]
+    elapsed = ref["time"] + vc.read_param(ref_dir, "Settling Time", within="Time Stepping", default=0.0)
+    path = max(dx, np.linalg.norm(ref["velocity"], axis=1).max() * elapsed)
     ok = True
     for k in [r for r in snaps if r != a.ranks[0]]:
         s = snaps[k]
@@ -104,10 +109,11 @@ def main():
             continue
         for name, key, scale in (("pressure", "pressure", np.abs(ref["pressure"]).max()),
                                  ("velocity", "velocity", np.abs(ref["velocity"]).max()),
-                                 ("position", "position", dx)):
+                                 ("position", "position", path)):
             diff = np.abs(s[key] - ref[key]).max() / scale
+            of = f" to U T = {path / dx:.3g} dx" if name == "position" else ""
             ok &= vc.check(f"{os.path.basename(a.scene)} after {ref['step']} steps, {labels[k]} against "
-                           f"{a.ranks[0]}: max {name} difference (relative)", diff, tol)
+                           f"{a.ranks[0]}: max {name} difference (relative{of})", diff, tol)
         for q, what in (("X", "centre of mass"), ("V", "velocity"), ("Omega", "angular velocity")):
             if "bodies" not in ref:
                 break

@@ -318,13 +318,14 @@ plunge_rank_agreement(dam_break examples/dam_break/scene.xml 100 --restart 60:2:
 plunge_rank_agreement(elliptical_drop examples/elliptical_drop/scene.xml 100 --restart 50:3:1)
 plunge_rank_agreement(taylor_green-periodic examples/taylor_green/scene.xml 20)
 plunge_rank_agreement(dam_break-box3d examples/dam_break/box3d.xml 10 --set "Geometry/Particle Spacing=0.0146")
-# Rigid bodies over the ranks: the paper's spinning circle entering the water at D/10 (its body
-# spans 2 of 3 ranks: the cut passes through it above the water), and the floating cylinder through
+# Rigid bodies over the ranks: the paper's spinning circle entering the water at D/12 (its body
+# spans 2 of 3 ranks: the cut passes through it above the water; at D/10 on the hexagonal lattice
+# no cut does), and the floating cylinder through
 # its last settling steps and release, whose body spans the cut at the free surface on 2 and 3 ranks,
 # with the corrected gradient and the zero-ambient surface form: the loads on its particles read their
 # ghost fluid neighbours' renormalisation and surface rows.
 plunge_rank_agreement(cylinder_entry-spin examples/cylinder_entry/spin200.xml 100 --restart 60:2:3
-  --set "Geometry/Particle Spacing=0.00254")
+  --set "Geometry/Particle Spacing=0.00212")
 plunge_rank_agreement(floating_cylinder examples/floating_cylinder/scene.xml 100 --set "Time Stepping/Settling Time=0.05"
   --set "Pressure/Gradient Form=Corrected" --set "Pressure/Surface Gradient Form=Zero Ambient")
 # On several ranks a run reports once (rank 0): a scene error, and the progress lines (one per step

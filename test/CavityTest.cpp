@@ -141,3 +141,36 @@ TEST(Cavity, AShaftAboveASphereIsItsOpenVolumeIn3D) {
   EXPECT_NEAR(m.axisLevel, capTop - 0.4, h);
   EXPECT_NEAR(m.width, side, 0.5 * h);
 }
+
+// On a lattice whose rows are closer than the spacing (the hexagonal one: rows c = 0.93 dx apart,
+// columns dx^2 / c, odd rows offset by half a column), water filling [0, 1]^2 in whole rows with an
+// open pit 0.1 wide and 0.2 deep at the top: the top row is half a row below the surface, so a fluid
+// particle's cell is a row high (layerSpacing) and the air below the surface is moved back by half a
+// row. With the spacing instead (layerSpacing 0) the water would reach 0.035 dx above the surface.
+TEST(Cavity, OnRowsCloserThanTheSpacingTheSurfaceIsWhereTheRowsEnd) {
+  const int rows = 107;
+  const double c = 1.0 / rows, a = dx * dx / c;
+  std::vector<Vec<2>> water;
+  for (int j = 0; j < rows; ++j)
+    for (double x = (j % 2 ? a : 0.5 * a); x < 1.0; x += a) {
+      const double y = (j + 0.5) * c;
+      if (!(std::abs(x - 0.5) < 0.05 && y > 0.8)) water.push_back({x, y});
+    }
+  ParticleBuilder<2> b;
+  b.add(water, ParticleKind::Fluid, 1000.0, dx);
+  const auto ps = b.build();
+  auto s = settings();
+  s.layerSpacing = c;
+  const auto m = measureCavity<2>(ps, s, {0.5, 0.5}, R);
+  const double pit = 0.1 * 0.2, perimeter = 2 * 0.2 + 0.1;
+  std::cout << "pit on rows " << c / dx << " dx apart: open " << m.openVolume << " (exact " << pit << "), raised "
+            << m.raisedVolume << ", bottom " << m.bottom << "\n";
+  EXPECT_NEAR(m.raisedVolume, 0.0, 1e-12);
+  EXPECT_NEAR(m.openVolume, pit, perimeter * 0.25 * dx);
+  EXPECT_NEAR(m.bottom, 0.2, 0.5 * dx);
+  // With cells dx high each particle of the top row (0.9 of the width, c / dx^2 per metre, volume
+  // dx^2) reaches 0.5 (dx - c) above the surface.
+  s.layerSpacing = 0.0;
+  const double wrong = 0.9 * (c / (dx * dx)) * dx * dx * (0.5 * (dx - c) / dx);
+  EXPECT_NEAR(measureCavity<2>(ps, s, {0.5, 0.5}, R).raisedVolume, wrong, 0.05 * wrong);
+}

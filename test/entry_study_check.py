@@ -4,8 +4,10 @@
   - a second invocation skipped both (the study is resumable, nothing is run twice);
   - the cavity analysis obeys incompressibility at every measurement: the air below the undisturbed
     surface (open cavity + closed bubbles, core/Cavity.hpp) plus the body below it equals the water
-    raised above it, to the boundary's length (cavity walls and floor, the body's wetted surface)
-    times half a cell: whether a cell on a boundary counts;
+    raised above it, to the boundary's length (cavity walls and floor, the body's wetted surface,
+    and the free surface across the analysis window, whose rows rise by a fraction of a spacing as
+    they find their discrete equilibrium: 0.06 dx in 6 ms on the hexagonal lattice) times half a
+    cell: whether a cell on a boundary counts;
   - no energy is created: from step 1 on, the fluid's kinetic + potential energy gained never exceeds
     the body's kinetic + potential energy lost (by more than 1e-6 of the entry kinetic energy).
 Usage: entry_study_check.py STUDY_DIR SECOND_RUN_LOG"""
@@ -34,10 +36,12 @@ case = os.path.join(out, "cases", "circle")
 c = vc.read_csv(os.path.join(case, "cavity.csv"))
 s = water_entry.scene_values(case)
 cell = 0.5 * s["dx"]  # Output/Cavity/Cell Size (default 0.5 spacings)
+lo, hi = (vc.read_param(case, corner, within="Cavity") for corner in ("Lower Corner", "Upper Corner"))
+surface = hi[0] - lo[0]  # the free surface across the window (2D)
 worst = 0.0
 for i in range(len(c["time"])):
     error = abs(c["open_volume"][i] + c["closed_volume"][i] + c["body_below"][i] - c["raised_volume"][i])
-    boundary = 2 * c["bottom"][i] + 2 * c["width"][i] + math.pi * s["D"]
+    boundary = 2 * c["bottom"][i] + 2 * c["width"][i] + math.pi * s["D"] + surface
     worst = max(worst, error / (boundary * 0.5 * cell))
 print(f"incompressibility of the measured cavity: largest |air + body - raised| = {worst:.3f} x (boundary x cell / 2) "
       f"over {len(c['time'])} measurements, the last at t = {c['time'][-1] * 1e3:.1f} ms with "

@@ -21,6 +21,12 @@
   </ParameterList>
   <ParameterList name="Geometry">
     <Parameter name="Particle Spacing" type="double" value="0.000635"/>
+    <!-- The lattice and kernel that keep water at rest (examples/hydrostatic_tank: the square lattice
+         slides along walls). On the square lattice with Wendland C2 at h = 1.5 dx the rows along the
+         bottom slid after the impact (at D/40 their mean |u_x| 0.4, 4.8, 13, 26, 37 mm/s at 5, 10, 15,
+         20, 25 ms) and spin157 blew up from the bottom row at 65 ms; hexagonal with C4 at h = 2 dx:
+         0.4, 0.7, 0.9, 1.0, 1.1 mm/s, the order of the entry's dipole flow there (README, wall_sliding.py). -->
+    <Parameter name="Lattice" type="string" value="Hexagonal"/>
     <ParameterList name="Blocks">
       <ParameterList name="Water">
         <Parameter name="Kind" type="string" value="Fluid"/>
@@ -34,7 +40,7 @@
              the entry does (the water reaches 0.55 m at most), there only to keep the spray in. -->
         <Parameter name="Lower Corner" type="Array(double)" value="{-0.1016, -0.2032}"/>
         <Parameter name="Upper Corner" type="Array(double)" value="{0.1016, 0.6096}"/>
-        <Parameter name="Layers" type="int" value="3"/>
+        <Parameter name="Layers" type="int" value="4"/>
         <Parameter name="Walled Faces" type="string" value="left right bottom top"/>
       </ParameterList>
       <ParameterList name="Cylinder">
@@ -49,6 +55,11 @@
         <Parameter name="Viscosity Factor" type="double" value="100.0"/>
       </ParameterList>
     </ParameterList>
+  </ParameterList>
+  <ParameterList name="Kernel">
+    <Parameter name="Type" type="string" value="Wendland C4"/>
+    <!-- support 2 h = 4 dx: the tank's 4 wall layers -->
+    <Parameter name="Smoothing Length Factor" type="double" value="2.0"/>
   </ParameterList>
   <ParameterList name="Physics">
     <Parameter name="Modules" type="string" value="Body Force, Viscosity, Free Surface, Pressure Projection, Walls, Shifting"/>
