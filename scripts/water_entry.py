@@ -94,19 +94,16 @@ def scene_values(out_dir):
     }
 
 
-def smooth(values, n):
-    """Running mean over n samples (odd; edges shortened)."""
-    if n <= 1 or len(values) < n:
-        return values
-    k = np.ones(n) / n
-    padded = np.concatenate([np.full(n // 2, values[0]), values, np.full(n // 2, values[-1])])
-    return np.convolve(padded, k, mode="valid")
-
-
 def time_mean(values, times, window):
-    """Running mean over about `window` seconds of a series sampled once per step."""
-    dt = np.median(np.diff(times)) if len(times) > 1 else window
-    return smooth(values, max(1, int(round(window / dt))) | 1)
+    """Mean of each sample's neighbours within window / 2 before and after it in time (the steps
+    are not evenly spaced: a number of samples would span a different time early and late)."""
+    values, times = np.asarray(values, float), np.asarray(times, float)
+    if len(values) < 2:
+        return values
+    total = np.concatenate([[0.0], np.cumsum(values)])
+    lo = np.searchsorted(times, times - 0.5 * window, side="left")
+    hi = np.searchsorted(times, times + 0.5 * window, side="right")
+    return (total[hi] - total[lo]) / (hi - lo)
 
 
 def at(t, times, values):
