@@ -146,7 +146,7 @@ TEST(Cavity, AShaftAboveASphereIsItsOpenVolumeIn3D) {
 // columns dx^2 / c, odd rows offset by half a column), water filling [0, 1]^2 in whole rows with an
 // open pit 0.1 wide and 0.2 deep at the top: the top row is half a row below the surface, so a fluid
 // particle's cell is a row high (layerSpacing) and the air below the surface is moved back by half a
-// row. With the spacing instead (layerSpacing 0) the water would reach 0.035 dx above the surface.
+// row. With the spacing instead (layerSpacing 0) the top row would reach 0.033 dx above the surface.
 TEST(Cavity, OnRowsCloserThanTheSpacingTheSurfaceIsWhereTheRowsEnd) {
   const int rows = 107;
   const double c = 1.0 / rows, a = dx * dx / c;
