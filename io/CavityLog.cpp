@@ -16,9 +16,7 @@ CavityLog<Dim>::CavityLog(const Teuchos::ParameterList& scene, const Simulation<
   settings_.cell = c.get<double>("Cell Size") * dx;
   settings_.wetRadius = c.get<double>("Wet Radius") * dx;
   settings_.spacing = dx;
-  std::array<bool, 3> periodic{};
-  std::copy(sim.domain().periodic.begin(), sim.domain().periodic.end(), periodic.begin());
-  settings_.layerSpacing = sceneLattice(scene, periodic).step[Dim - 1];
+  settings_.layerSpacing = sim.lattice().step[Dim - 1];
   settings_.body = c.get<int>("Body");
   settings_.lo = sim.domain().lo;
   settings_.hi = sim.domain().hi;

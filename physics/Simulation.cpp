@@ -193,10 +193,10 @@ Simulation<Dim>::Simulation(const ParameterList& scene, MPI_Comm comm) : scene_(
   search_ = std::make_unique<NeighbourSearch<Dim>>(domain_, kernel_->supportRadius());
   std::array<bool, 3> periodic{};
   std::copy(domain_.periodic.begin(), domain_.periodic.end(), periodic.begin());
-  const Lattice lattice = sceneLattice(scene, periodic);
+  lattice_ = sceneLattice(scene, periodic);
   walls_ = sceneWalls<Dim>(scene);
   std::vector<BodySpec<Dim>> specs = bodySpecs<Dim>(scene);
-  ps_ = buildSceneParticles<Dim>(scene, lattice, walls_, specs);
+  ps_ = buildSceneParticles<Dim>(scene, lattice_, walls_, specs);
   if (ps_.count(ParticleKind::Fluid) == 0) throw std::invalid_argument("the scene has no fluid particles");
   bodies_ = RigidBodies<Dim>(std::move(specs), ps_, dx_, gravity_, &comm_);
   const auto& rb = scene.sublist("Rigid Bodies");
@@ -227,7 +227,7 @@ Simulation<Dim>::Simulation(const ParameterList& scene, MPI_Comm comm) : scene_(
   }
 
   // Compose the modules the scene names, in step order; only those are constructed.
-  const ModuleSetup setup{scene, dx_, h, kernel_->type(), lattice, startTime_, comm_};
+  const ModuleSetup setup{scene, dx_, h, kernel_->type(), lattice_, startTime_, comm_};
   auto& registry = ModuleRegistry<Dim>::instance();
   std::vector<std::string> names = splitModuleList(scene.sublist("Physics").get<std::string>("Modules"));
   std::vector<Module<Dim>*> conditions;

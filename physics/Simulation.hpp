@@ -96,6 +96,8 @@ class Simulation {
   const RigidBodies<Dim>& bodies() const { return bodies_; }
   RigidBodies<Dim>& bodies() { return bodies_; }
   double spacing() const { return dx_; }
+  // The lattice the particles started on (Geometry/Lattice, fitted to the scene).
+  const Lattice& lattice() const { return lattice_; }
 
   std::vector<std::string> composedModules() const;
   std::string solverDescription() const;
@@ -121,6 +123,7 @@ class Simulation {
   const Teuchos::ParameterList scene_;
   ParticleSet<Dim> ps_;
   Domain<Dim> domain_;
+  Lattice lattice_;
   std::unique_ptr<Kernel<Dim>> kernel_;
   std::unique_ptr<NeighbourSearch<Dim>> search_;
   NeighbourList list_;

@@ -23,7 +23,7 @@
     <Parameter name="Particle Spacing" type="double" value="0.000635"/>
     <!-- The lattice and kernel that keep water at rest (examples/hydrostatic_tank: the square lattice
          slides along walls). On the square lattice with Wendland C2 at h = 1.5 dx the rows along the
-         bottom slid after the impact (at D/40 their mean |u_x| 0.4, 4.8, 13, 26, 37 mm/s at 5, 10, 15,
+         bottom slid after the impact (at D/40 their mean |u_x| 0.4, 5.0, 11, 22, 32 mm/s at 5, 10, 15,
          20, 25 ms) and spin157 blew up from the bottom row at 65 ms; hexagonal with C4 at h = 2 dx:
          0.4, 0.7, 0.9, 1.0, 1.1 mm/s, the order of the entry's dipole flow there (README, wall_sliding.py). -->
     <Parameter name="Lattice" type="string" value="Hexagonal"/>

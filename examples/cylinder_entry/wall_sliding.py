@@ -22,15 +22,16 @@ import validation_common as vc  # noqa: E402
 
 def series(run):
     dx = vc.read_param(run, "Particle Spacing", within="Geometry")
-    snaps = vc.load_snapshots(run)
-    fluid0 = snaps[0]["kind"] == 0
-    x0 = snaps[0]["position"][fluid0]
+    paths = vc.snapshot_paths(run)  # one at a time: a D/40 run's snapshots hold GBs together
+    first = vc.load_snapshot(paths[0])
+    x0 = first["position"][first["kind"] == 0]
     bottom, left, right = x0[:, 1].min(), x0[:, 0].min(), x0[:, 0].max()
     top = x0[:, 1].max()
     centre, half = 0.5 * (left + right), 0.5 * (right - left)
     band = 4 * dx
     rows = []
-    for s in snaps:
+    for path in paths:
+        s = vc.load_snapshot(path)
         f = s["kind"] == 0
         x, u = s["position"][f], s["velocity"][f]
         at_bottom = (x[:, 1] - bottom < band) & (np.abs(x[:, 0] - centre) < 0.9 * half)
