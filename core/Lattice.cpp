@@ -10,12 +10,16 @@ LatticeType latticeTypeFromName(const std::string& name) {
   if (name == "Square") return LatticeType::Square;
   if (name == "Hexagonal") return LatticeType::Hexagonal;
   if (name == "Face Centred Cubic") return LatticeType::FaceCentredCubic;
+  if (name == "Body Centred Tetragonal") return LatticeType::BodyCentredTetragonal;
   if (name == "Close Packed Layers") return LatticeType::ClosePackedLayers;
   throw std::invalid_argument("unknown lattice '" + name +
-                              "'; allowed: Square, Hexagonal, Face Centred Cubic, Close Packed Layers");
+                              "'; allowed: Square, Hexagonal, Face Centred Cubic, Body Centred Tetragonal, "
+                              "Close Packed Layers");
 }
 
-std::vector<std::string> latticeNames() { return {"Square", "Hexagonal", "Face Centred Cubic", "Close Packed Layers"}; }
+std::vector<std::string> latticeNames() {
+  return {"Square", "Hexagonal", "Face Centred Cubic", "Body Centred Tetragonal", "Close Packed Layers"};
+}
 
 namespace {
 void requirePositive(double dx) {
@@ -55,12 +59,20 @@ std::array<double, 3> fittedSteps(const std::array<double, 3>& s, const std::arr
 }  // namespace
 
 Lattice Lattice::faceCentredCubic(double dx, const std::array<double, 3>& fit, const std::array<bool, 3>& even) {
-  requirePositive(dx);
-  Lattice l;
+  Lattice l = bodyCentredTetragonal(dx, std::sqrt(2.0), fit, even);
   l.type = LatticeType::FaceCentredCubic;
+  return l;
+}
+
+Lattice Lattice::bodyCentredTetragonal(double dx, double axialRatio, const std::array<double, 3>& fit,
+                                       const std::array<bool, 3>& even) {
+  requirePositive(dx);
+  if (!(axialRatio > 0.0)) throw std::invalid_argument("the axial ratio c/a must be positive");
+  Lattice l;
+  l.type = LatticeType::BodyCentredTetragonal;
   l.dx = dx;
-  const double s = dx / std::cbrt(2.0);
-  l.step = fittedSteps({s, s, s}, fit, {even[0] ? 2 : 1, even[1] ? 2 : 1, even[2] ? 2 : 1});
+  const double q = axialRatio / std::sqrt(2.0), s = dx / std::cbrt(2.0 * q);
+  l.step = fittedSteps({s, s, q * s}, fit, {even[0] ? 2 : 1, even[1] ? 2 : 1, even[2] ? 2 : 1});
   return l;
 }
 

@@ -13,6 +13,13 @@
 //                       (cell volume 2 s^3 = dx^3), stretched per axis by at most s / (2 L) (4 % at
 //                       a box edge L of 10 dx) so that a box holds a whole number of steps;
 //                       12 nearest neighbours at sqrt(2) s = 1.12 dx, layers s = 0.79 dx apart.
+//   Body Centred Tetragonal: 3D only: the Face Centred Cubic construction with the vertical step
+//                       q s instead of s, q = (c/a) / sqrt(2): square layers of edge a = sqrt(2) s,
+//                       each particle over the hollow of four in the layer below, layers q s = c/2
+//                       apart; s = dx / (2 q)^(1/3) (cell volume 2 q s^3 = dx^3), fitted likewise.
+//                       c/a = sqrt(2) is the face-centred cubic lattice, 1 the body-centred cubic one.
+//                       Its layers are mirror-symmetric in x and in y, which Close Packed Layers are
+//                       not (examples/hydrostatic_tank/README.md, "In 3D").
 //   Close Packed Layers: 3D only: the same lattice turned so that its close-packed (111) planes are
 //                       horizontal (normal to z): triangle-lattice layers of edge a = 2^(1/6) dx, rows
 //                       c = a sqrt(3)/2 apart, layers a sqrt(2/3) = 0.92 dx apart, stacked A B C (each
@@ -35,9 +42,10 @@
 
 namespace plunge {
 
-enum class LatticeType { Square, Hexagonal, FaceCentredCubic, ClosePackedLayers };
+enum class LatticeType { Square, Hexagonal, FaceCentredCubic, BodyCentredTetragonal, ClosePackedLayers };
 
-LatticeType latticeTypeFromName(const std::string& name);  // "Square", "Hexagonal", "Face Centred Cubic", "Close Packed Layers"
+// "Square", "Hexagonal", "Face Centred Cubic", "Body Centred Tetragonal", "Close Packed Layers"
+LatticeType latticeTypeFromName(const std::string& name);
 std::vector<std::string> latticeNames();
 
 struct Lattice {
@@ -57,6 +65,10 @@ struct Lattice {
   // in 2D.
   static Lattice faceCentredCubic(double dx, const std::array<double, 3>& fit = {0.0, 0.0, 0.0},
                                   const std::array<bool, 3>& even = {false, false, false});
+  // The same construction with the vertical step stretched to give the axial ratio c/a (sqrt(2):
+  // faceCentredCubic), fitted likewise. Throws std::invalid_argument unless c/a > 0.
+  static Lattice bodyCentredTetragonal(double dx, double axialRatio, const std::array<double, 3>& fit = {0.0, 0.0, 0.0},
+                                       const std::array<bool, 3>& even = {false, false, false});
   // Fitted as faceCentredCubic, with the step counts above (`periodic`: the pattern repeats across
   // the box along that axis).
   static Lattice closePackedLayers(double dx, const std::array<double, 3>& fit = {0.0, 0.0, 0.0},
@@ -99,6 +111,8 @@ inline void Lattice::requireDimension() const {
     throw std::invalid_argument("Geometry/Lattice = Hexagonal is implemented in 2D only; use Face Centred Cubic in 3D");
   if (Dim != 3 && type == LatticeType::FaceCentredCubic)
     throw std::invalid_argument("Geometry/Lattice = Face Centred Cubic is implemented in 3D only; use Hexagonal in 2D");
+  if (Dim != 3 && type == LatticeType::BodyCentredTetragonal)
+    throw std::invalid_argument("Geometry/Lattice = Body Centred Tetragonal is implemented in 3D only; use Hexagonal in 2D");
   if (Dim != 3 && type == LatticeType::ClosePackedLayers)
     throw std::invalid_argument("Geometry/Lattice = Close Packed Layers is implemented in 3D only; use Hexagonal in 2D");
 }

@@ -170,12 +170,19 @@ RCP<const ParameterList> sceneValidParameters() {
             "a column, fitted by under 1 % to the first fluid box (whole rows, its exact area), volume "
             "= cell area each; Face Centred Cubic (3D): the close-packed lattice in its cube axes, layers "
             "0.79 dx apart, fitted to the first fluid box (an even number of steps along a periodic axis, "
-            "which that box must span), volume dx^3 each; Close Packed Layers (3D): the same lattice with its "
+            "which that box must span), volume dx^3 each; Body Centred Tetragonal (3D): the same construction "
+            "with its square layers c/2 apart for the Axial Ratio c/a (sqrt(2): face-centred cubic), fitted "
+            "likewise; Close Packed Layers (3D): the same lattice with its "
             "close-packed planes horizontal (triangle-lattice layers 0.92 dx apart, stacked A B C), fitted "
             "likewise. On the staggered lattices "
             "particles sit in the hollows of the layer below, which keeps layers at rest from sliding "
             "(examples/hydrostatic_tank)",
             oneOf(latticeNames()));
+    geo.set("Axial Ratio", 1.8,
+            "Body Centred Tetragonal: c/a, twice the layer spacing over the square layers' edge (sqrt(2) = 1.414: "
+            "face-centred cubic, 1: body-centred cubic); 1.8 with Wendland C4 at h = 2 dx keeps a walled 3D tank "
+            "at rest (examples/hydrostatic_tank)",
+            atLeast(0.5, 4.0));
     ParameterList& blocks = geo.sublist(
         "Blocks", false,
         "One sublist per block, any name; each as in the block reference (Kind, Shape, ...)");
@@ -447,7 +454,7 @@ void validateScene(ParameterList& p, const std::string& source) {
       throw InputError(source + ": 'Geometry/Lattice' = Hexagonal with 'Domain/Periodic' axes is not supported "
                        "(a period would need a whole number of hexagonal columns and rows); use Square");
     if (!periodic.empty()) {
-      // Face Centred Cubic: the lattice is fitted to the first fluid box, with an even number of
+      // The 3D lattices are fitted to the first fluid box, with an even number of
       // steps along a periodic axis, so that box must span the period.
       const ParameterList* fluid = latticeFitBox(p);
       const auto& lo = p.sublist("Domain").get<Array<double>>("Lower Corner");
@@ -459,7 +466,7 @@ void validateScene(ParameterList& p, const std::string& source) {
         const bool spans = fluid && std::abs(fluid->get<Array<double>>("Lower Corner")[d] - lo[d]) < 1e-9 * (hi[d] - lo[d]) &&
                            std::abs(fluid->get<Array<double>>("Upper Corner")[d] - hi[d]) < 1e-9 * (hi[d] - lo[d]);
         if (!spans)
-          throw InputError(source + ": 'Geometry/Lattice' = Face Centred Cubic with 'Domain/Periodic' axis " + a +
+          throw InputError(source + ": 'Geometry/Lattice' = " + lattice + " with 'Domain/Periodic' axis " + a +
                            ": the first fluid box must span the domain along it (the lattice is fitted to that "
                            "box with an even number of steps per period)");
       }

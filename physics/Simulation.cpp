@@ -54,6 +54,8 @@ Lattice sceneLattice(const ParameterList& scene, const std::array<bool, 3>& peri
   }
   if (type == LatticeType::Hexagonal) return Lattice::hexagonal(dx, fit[0], fit[1]);
   if (type == LatticeType::ClosePackedLayers) return Lattice::closePackedLayers(dx, fit, periodic);
+  if (type == LatticeType::BodyCentredTetragonal)
+    return Lattice::bodyCentredTetragonal(dx, geo.get<double>("Axial Ratio"), fit, periodic);
   return Lattice::faceCentredCubic(dx, fit, periodic);
 }
 

@@ -124,11 +124,19 @@ TEST(Geometry, LatticeNeighbourOffsetsMatchAFilledBox) {
 namespace {
 double distance3(const Vec<3>& p, const Vec<3>& q) { return std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]); }
 
-// The 3D close-packed lattices filled into the box [0, hi) with wall layers on all faces but the top
-// (y = hi[1] side open): every particle away from the open side and the outer wall layers has 12
-// nearest neighbours at `edge` and none nearer (the walls continue the lattice without overlaps), and
-// the lattice's neighbour offsets are those of a particle in the middle of the box.
-void expectCloseLatticeFillsTheBox(const Lattice& lattice, const Vec<3>& hi, double edge) {
+// A shell of neighbours: `count` of them at distance `r`.
+struct Shell {
+  double r;
+  int count;
+};
+
+// The staggered 3D lattices filled into the box [0, hi) with wall layers on all faces but the top
+// (y = hi[1] side open): every particle away from the open side and the outer wall layers has its
+// nearest neighbours in the given shells (12 at one distance on the close-packed lattices; within 5 %:
+// the fit stretches the steps by up to 4.5 %) and none
+// nearer (the walls continue the lattice without overlaps), and the lattice's neighbour offsets are
+// those of a particle in the middle of the box.
+void expectStaggeredLatticeFillsTheBox(const Lattice& lattice, const Vec<3>& hi, const std::vector<Shell>& shells) {
   const double dx = lattice.dx;
   const auto fluid = fillBox<3>({0.0, 0.0, 0.0}, hi, lattice);
   BoxFaces<3> faces = {{{true, true}, {true, false}, {true, true}}};  // all but the top
@@ -140,15 +148,16 @@ void expectCloseLatticeFillsTheBox(const Lattice& lattice, const Vec<3>& hi, dou
     for (int d = 0; d < 3; ++d) interior = interior && p[d] > -2 * dx && p[d] < hi[d] + 2 * dx;
     if (!interior || p[1] > hi[1] - 2 * dx) continue;
     double nearest = 1e9;
-    int edges = 0;
+    std::vector<int> found(shells.size(), 0);
     for (const auto& q : all) {
       const double r = distance3(p, q);
       if (r == 0.0) continue;
       nearest = std::min(nearest, r);
-      edges += r < 1.05 * edge;
+      for (std::size_t k = 0; k < shells.size(); ++k) found[k] += std::abs(r - shells[k].r) < 0.05 * shells[k].r;
     }
-    ASSERT_GT(nearest, 0.95 * edge) << "overlap at " << p[0] << ", " << p[1] << ", " << p[2];
-    ASSERT_EQ(edges, 12) << "not twelve neighbours at " << p[0] << ", " << p[1] << ", " << p[2];
+    ASSERT_GT(nearest, 0.95 * shells.front().r) << "overlap at " << p[0] << ", " << p[1] << ", " << p[2];
+    for (std::size_t k = 0; k < shells.size(); ++k)
+      ASSERT_EQ(found[k], shells[k].count) << "shell " << k << " at " << p[0] << ", " << p[1] << ", " << p[2];
   }
   const double R = 2.95 * dx;
   const Vec<3> centre{0.5 * hi[0], 0.5 * hi[1], 0.5 * hi[2]};
@@ -185,11 +194,39 @@ TEST(Geometry, FaceCentredCubicLatticeFillsTheBoxAndWallsContinueIt) {
   }
   const auto fluid = fillBox<3>({0.0, 0.0, 0.0}, hi, lattice);
   EXPECT_NEAR(fluid.size() * lattice.cellVolume<3>(), hi[0] * hi[1] * hi[2], 0.5 * lattice.cellVolume<3>() + 1e-15);
-  expectCloseLatticeFillsTheBox(lattice, hi, std::sqrt(2.0) * s0);
+  expectStaggeredLatticeFillsTheBox(lattice, hi, {{std::sqrt(2.0) * s0, 12}});
   // A periodic axis gets an even number of steps, so the pattern repeats across the period.
   const Lattice periodic = Lattice::faceCentredCubic(dx, {hi[0], hi[1], hi[2]}, {true, true, false});
   for (int d = 0; d < 2; ++d) expectStepMultiple(periodic, hi[d], d, 2);
   EXPECT_THROW(fillBox<2>({0, 0}, {1, 1}, Lattice::faceCentredCubic(dx)), std::invalid_argument);
+}
+
+// The face-centred cubic construction with its layers stretched apart to the axial ratio c/a = 1.8:
+// square layers of edge a, 4 neighbours at a in a particle's own layer and 8 at sqrt(a^2/2 + c^2/4)
+// in the layers above and below (over the hollows), volume dx^3 a particle; c/a = sqrt(2) gives the
+// face-centred cubic lattice exactly; a ratio that is not positive is refused.
+TEST(Geometry, BodyCentredTetragonalLatticeIsTheCubicOneStretchedVertically) {
+  const double dx = 0.02, ratio = 1.8;
+  const Vec<3> hi{0.25, 0.25, 0.2};  // square: x and y fitted alike
+  const Lattice lattice = Lattice::bodyCentredTetragonal(dx, ratio, {hi[0], hi[1], hi[2]});
+  const double q = ratio / std::sqrt(2.0), s0 = dx / std::cbrt(2.0 * q);
+  for (int d = 0; d < 3; ++d) {
+    EXPECT_NEAR(lattice.step[d], (d == 2 ? q : 1.0) * s0, 0.04 * s0) << "axis " << d;
+    expectStepMultiple(lattice, hi[d], d, 1);
+  }
+  EXPECT_NEAR(lattice.cellVolume<3>(), dx * dx * dx, 0.1 * dx * dx * dx);
+  const auto fluid = fillBox<3>({0.0, 0.0, 0.0}, hi, lattice);
+  EXPECT_NEAR(fluid.size() * lattice.cellVolume<3>(), hi[0] * hi[1] * hi[2], 0.5 * lattice.cellVolume<3>() + 1e-15);
+  const double a = std::sqrt(lattice.step[0] * lattice.step[0] + lattice.step[1] * lattice.step[1]);
+  const double diagonal = std::hypot(lattice.step[0], lattice.step[2]);
+  EXPECT_NEAR(2 * lattice.step[2] / a, ratio, 0.04 * ratio);
+  expectStaggeredLatticeFillsTheBox(lattice, hi, {{a, 4}, {diagonal, 8}});
+  const Lattice cubic = Lattice::bodyCentredTetragonal(dx, std::sqrt(2.0));
+  const Lattice fcc = Lattice::faceCentredCubic(dx);
+  for (int d = 0; d < 3; ++d) EXPECT_NEAR(cubic.step[d], fcc.step[d], 1e-15);
+  EXPECT_THROW(Lattice::bodyCentredTetragonal(dx, 0.0), std::invalid_argument);
+  EXPECT_THROW(fillBox<2>({0, 0}, {1, 1}, lattice), std::invalid_argument);
+  EXPECT_EQ(latticeTypeFromName("Body Centred Tetragonal"), LatticeType::BodyCentredTetragonal);
 }
 
 // The same lattice with its close-packed planes horizontal: triangle-lattice layers of edge
@@ -234,7 +271,7 @@ TEST(Geometry, ClosePackedLayersFillTheBoxAndWallsContinueThem) {
     }
     ASSERT_EQ(below, 3) << "not over a hollow at " << p[0] << ", " << p[1] << ", " << p[2];
   }
-  expectCloseLatticeFillsTheBox(lattice, hi, a);
+  expectStaggeredLatticeFillsTheBox(lattice, hi, {{a, 12}});
   const Lattice periodic = Lattice::closePackedLayers(dx, {hi[0], hi[1], hi[2]}, {true, true, true});
   for (int d = 0; d < 3; ++d) expectStepMultiple(periodic, hi[d], d, std::array<int, 3>{2, 6, 3}[d]);
   EXPECT_THROW(fillBox<2>({0, 0}, {1, 1}, Lattice::closePackedLayers(dx)), std::invalid_argument);

@@ -12,7 +12,10 @@ mode that grows at sqrt(-lambda) per second. It is evaluated twice: on the rows 
 p = rho g (depth + c/2), c the row spacing.
 Usage: sliding_modes.py DIR [--rows 10]
        sliding_modes.py --scan    (ideal-lattice stability for both kernels, both lattices, h = 1.3 ... 3 dx)
-       sliding_modes.py --scan3d  (the same in 3D: layers of the cubic and the face-centred cubic lattice)
+       sliding_modes.py --scan3d  (the same in 3D: layers of the cubic, face-centred cubic and body-centred
+                                   tetragonal lattices)
+       sliding_modes.py --cross3d (3D: the force along the surface that a horizontal pressure curvature
+                                   gives on each lattice's top layers)
 """
 import argparse
 import os
@@ -133,21 +136,73 @@ def stiffness3d(kernel, lattice, s, h, Y, P, n_layers, eps=1e-7):
     return shift_derivative(ax, len(Y), n_layers, eps)
 
 
-def ideal3d(kernel, lattice, s, h, n_layers):
-    """Layers of the ideal 3D lattice (spacing s) under p = rho g (depth + s/2)."""
-    k = np.arange(int(np.ceil(2 * h / s)) + n_layers + 4)
-    return stiffness3d(kernel, lattice, s, h, -k * s, RHO * G * (k + 0.5) * s, n_layers)
+def ideal3d(kernel, lattice, s, h, n_layers, dz=None):
+    """Layers of the ideal 3D lattice (in-plane grid step s, layers dz apart, s by default) under
+    p = rho g (depth + dz/2)."""
+    dz = s if dz is None else dz
+    k = np.arange(int(np.ceil(2 * h / dz)) + n_layers + 4)
+    return stiffness3d(kernel, lattice, s, h, -k * dz, RHO * G * (k + 0.5) * dz, n_layers)
 
 
-def scan3d(n_layers):
+def scan3d(n_layers, axial_ratio=1.8):
+    """Cubic, face-centred cubic and body-centred tetragonal (the fcc construction with its layers
+    q s apart, q = (c/a) / sqrt(2), s = dx / (2 q)^(1/3); core/Lattice.hpp)."""
     dx = 0.02
-    s = dx / 2.0 ** (1.0 / 3.0)
+    q = axial_ratio / np.sqrt(2.0)
+    lattices = {"cubic": ("square", dx, dx), "fcc": ("fcc", dx / 2.0 ** (1.0 / 3.0), None),
+                f"bct {axial_ratio:g}": ("fcc", dx / (2.0 * q) ** (1.0 / 3.0), q * dx / (2.0 * q) ** (1.0 / 3.0))}
     print("3D: lowest sliding eigenvalue [1/s^2] of the top layers on the ideal lattice (negative: they slide)")
-    print("h/dx    " + "  ".join(f"{k[-2:]} {l:9s}" for k in ("Wendland C2", "Wendland C4") for l in ("cubic", "fcc")))
+    print("h/dx    " + "  ".join(f"{k[-2:]} {l:9s}" for k in ("Wendland C2", "Wendland C4") for l in lattices))
     for hf in (1.3, 1.5, 1.75, 2.0, 2.5):
-        vals = [np.linalg.eigvals(ideal3d(k, l, dx if l == "square" else s, hf * dx, n_layers)).real.min()
-                for k in ("Wendland C2", "Wendland C4") for l in ("square", "fcc")]
+        vals = [np.linalg.eigvals(ideal3d(k, kind, s, hf * dx, n_layers, dz)).real.min()
+                for k in ("Wendland C2", "Wendland C4") for kind, s, dz in lattices.values()]
         print(f"{hf:5.2f}  " + "  ".join(f"{v:+12.3f}" for v in vals))
+
+
+def layer_points3d(lattice, dx, k, m=10):
+    """Points of horizontal layer k (z = -k dz, k = 0 the top) of an ideal 3D lattice around the
+    origin, and dz: "cp" the close-packed layers (triangle lattice of edge a = 2^(1/6) dx, stacked
+    A B C by (a/2, c/3)), "fcc" and "bct R" the square layers of the cube-axes construction (axial
+    ratio c/a = sqrt(2) and R), each particle over a hollow of four (core/Lattice.hpp)."""
+    i, j = np.meshgrid(np.arange(-m, m + 1), np.arange(-m, m + 1), indexing="ij")
+    if lattice == "cp":
+        a = 2.0 ** (1.0 / 6.0) * dx
+        c = a * np.sqrt(3.0) / 2.0
+        pts = np.stack([i * a + (j % 2) * a / 2 + (k % 3) * a / 2, j * c + (k % 3) * c / 3], -1).reshape(-1, 2)
+        return pts, a * np.sqrt(2.0 / 3.0)
+    q = (np.sqrt(2.0) if lattice == "fcc" else float(lattice.split()[1])) / np.sqrt(2.0)
+    s = dx / (2.0 * q) ** (1.0 / 3.0)
+    keep = ((i + j + k) % 2 == 0).reshape(-1)
+    return np.stack([i * s, j * s], -1).reshape(-1, 2)[keep], q * s
+
+
+def cross3d(dx=0.02):
+    """The in-plane force on a particle of the top layers (missing neighbours above the surface
+    absent) from a pressure perturbation p = x^2 or y^2 about it, sum_b p_b grad W_ab (Wendland C4):
+    a lattice whose layers are mirror-symmetric in x and y gives no force along the surface; the
+    close-packed layers (three-fold, not symmetric under y -> -y) push along y."""
+    print("force -sum_b p_b grad_a W_ab on layer m from p = x^2 and p = y^2 (Wendland C4): x, y, z components")
+    for lattice in ("cp", "fcc", "bct 1.8"):
+        for hf in (1.5, 2.0):
+            h = hf * dx
+            norm = (495.0 / 256.0) / (9.0 / 4.0) / h
+            centre, dz = layer_points3d(lattice, dx, 0)
+            for m in range(2):
+                here = layer_points3d(lattice, dx, m)[0]
+                origin = here[np.argmin(np.hypot(here[:, 0], here[:, 1]))]
+                out = []
+                for pert in (lambda x, y: x * x, lambda x, y: y * y):
+                    F = np.zeros(3)
+                    for k in range(m + int(np.ceil(2 * h / dz)) + 2):
+                        pts = layer_points3d(lattice, dx, k)[0] - origin
+                        rz = (k - m) * dz  # z_a - z_b
+                        r = np.sqrt(np.sum(pts ** 2, 1) + rz * rz)
+                        ok = (r > 1e-9 * dx) & (r < 2 * h)
+                        rv = np.column_stack([-pts[ok], np.full(ok.sum(), rz)])
+                        g = (norm * dwdr("Wendland C4", r[ok], h) / r[ok])[:, None] * rv
+                        F -= np.sum(pert(pts[ok, 0], pts[ok, 1])[:, None] * g, 0)
+                    out.append(" ".join(f"{v:+10.3g}" for v in F))
+                print(f"{lattice:8s} h = {hf:.1f} dx, layer {m}:  p = x^2: {out[0]}   p = y^2: {out[1]}")
 
 
 def layers_from_snapshot(y, p, mid, c, n):
@@ -189,12 +244,16 @@ def main():
     ap.add_argument("dir", nargs="?")
     ap.add_argument("--rows", type=int, default=10, help="rows from the top in the matrix")
     ap.add_argument("--scan", action="store_true", help="ideal lattices only, no run directory")
-    ap.add_argument("--scan3d", action="store_true", help="the same for the 3D lattices (cubic, face-centred cubic)")
+    ap.add_argument("--scan3d", action="store_true", help="the same for the 3D lattices (cubic, face-centred cubic, body-centred tetragonal)")
+    ap.add_argument("--cross3d", action="store_true",
+                    help="3D: the force along the surface from a horizontal pressure curvature, per lattice")
     args = ap.parse_args()
     if args.scan:
         return scan(args.rows)
     if args.scan3d:
         return scan3d(args.rows)
+    if args.cross3d:
+        return cross3d()
     if args.dir is None:
         ap.error("a run directory (or --scan) is needed")
     kernel = vc.read_param(args.dir, "Type", within="Kernel", default="Wendland C2")
