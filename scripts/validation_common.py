@@ -3,6 +3,7 @@ step), scene.resolved.xml parameter look-up, diagnostics.csv / reference CSV rea
 RK4 integrator and a PASS/FAIL line printer. Only numpy, h5py and the standard library."""
 import argparse
 import glob
+import gzip
 import os
 import re
 import sys
@@ -48,12 +49,21 @@ def _convert(kind, text):
     return text
 
 
+def open_text(path):
+    """PATH opened for reading text, or PATH.gz where only that exists (a run's histories kept in
+    the repository, scripts/keep_histories.py)."""
+    if not os.path.exists(path) and os.path.exists(path + ".gz"):
+        return gzip.open(path + ".gz", "rt")
+    return open(path)
+
+
 def read_param(out_dir, name, within=None, default=None):
     """Value of <Parameter name=NAME> in OUT_DIR/scene.resolved.xml, converted by its type.
     WITHIN names a ParameterList (found anywhere) whose direct child is looked up; without it the
     first parameter of that name anywhere is used. DEFAULT is returned when absent (None: error)."""
     path = os.path.join(out_dir, "scene.resolved.xml")
-    root = ET.parse(path).getroot()
+    with open_text(path) as f:
+        root = ET.parse(f).getroot()
     scopes = [root] if within is None else [l for l in root.iter("ParameterList")
                                             if l.get("name") == within]
     for scope in scopes:
@@ -69,7 +79,7 @@ def read_param(out_dir, name, within=None, default=None):
 def read_csv(path):
     """Comma-separated file with a header row; lines starting with '#' are skipped.
     Returns {column name: float array}."""
-    with open(path) as f:
+    with open_text(path) as f:
         lines = [l.strip() for l in f if l.strip() and not l.lstrip().startswith("#")]
     names = [s.strip() for s in lines[0].split(",")]
     # Rows of the header's width only: the last line of a run still writing may be cut off.

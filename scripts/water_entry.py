@@ -59,7 +59,8 @@ FIXED_TIMES = (0.005, 0.01, 0.02, 0.04)  # s: penetration and velocity reported 
 def scene_values(out_dir):
     """Fluid density, gravity, the first body's block (name -> text) and the cavity settings from
     OUT_DIR/scene.resolved.xml."""
-    root = ET.parse(os.path.join(out_dir, "scene.resolved.xml")).getroot()
+    with vc.open_text(os.path.join(out_dir, "scene.resolved.xml")) as f:
+        root = ET.parse(f).getroot()
 
     def sub(node, name):
         for c in node:

@@ -257,7 +257,12 @@ set(PLUNGE_ENTRY_STUDY ${CMAKE_CURRENT_BINARY_DIR}/entry_study)
 add_test(NAME verify:cylinder_entry-study
   COMMAND sh -c "rm -rf $0 && /usr/bin/python3 $1/scripts/study.py $1/test/data/entry.study.xml --output $0 --plunge $2 > $0.first.log 2>&1; /usr/bin/python3 $1/scripts/study.py $1/test/data/entry.study.xml --output $0 --plunge $2 > $0.second.log 2>&1; /usr/bin/python3 $1/test/entry_study_check.py $0 $0.second.log"
           ${PLUNGE_ENTRY_STUDY} ${PROJECT_SOURCE_DIR} $<TARGET_FILE:plunge>)
-set_tests_properties(verify:cylinder_entry-study PROPERTIES LABELS verification TIMEOUT 600)
+set_tests_properties(verify:cylinder_entry-study PROPERTIES LABELS verification TIMEOUT 600 FIXTURES_SETUP entry_study)
+# Its circle kept by scripts/keep_histories.py (gzipped histories, its summary row) gives the same
+# measurements as the run folder; a failed case is refused.
+add_test(NAME unit:keep-histories
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/keep_histories_check.py ${PLUNGE_ENTRY_STUDY} ${CMAKE_CURRENT_BINARY_DIR}/keep-histories)
+set_tests_properties(unit:keep-histories PROPERTIES LABELS unit FIXTURES_REQUIRED entry_study)
 # The same with each case on 2 MPI ranks (study.py --ranks 2): the body, its cavity log and the
 # failure message of the too-thin case come through mpirun.
 add_test(NAME verify:cylinder_entry-study-ranks

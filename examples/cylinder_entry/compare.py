@@ -3,7 +3,8 @@
 paper.study.xml (scripts/study.py), each AGREE or DISAGREE with the numbers behind it, and the
 summary as a Markdown table:
     compare.py STUDY_DIR [--table results.md]
-A statement whose cases are missing or failed is SKIPPED. The exit status is 0 (disagreeing with the
+A statement whose cases are missing, failed or without their histories (a summary row kept by
+scripts/keep_histories.py without the case's files) is SKIPPED. The exit status is 0 (disagreeing with the
 paper is a finding, not an error) unless no statement could be checked.
 """
 import argparse
@@ -27,8 +28,11 @@ def main():
     rows = {r["case"]: r for r in csv.DictReader(open(os.path.join(a.study_dir, "summary.csv")))}
     runs = {}
     for name, r in rows.items():
-        if r["status"] == "ok":
-            runs[name] = water_entry.analyse(os.path.join(a.study_dir, "cases", name))
+        case = os.path.join(a.study_dir, "cases", name)
+        # A summary row without its histories (a case whose run folder was not kept,
+        # scripts/keep_histories.py) is in the table but in no statement.
+        if r["status"] == "ok" and any(os.path.exists(os.path.join(case, f)) for f in ("bodies.csv", "bodies.csv.gz")):
+            runs[name] = water_entry.analyse(case)
     lines = []
 
     def statement(text, cases, test):
@@ -124,9 +128,9 @@ def main():
                         continue
                     x = float(v)
                     if scale == "D":
-                        x /= runs[name][1]["D"] if name in runs else float("nan")
+                        x /= float(r["D"])  # the row's own scales: a row kept without histories too
                     elif scale == "KE0":
-                        x /= runs[name][1]["ke0"] if name in runs else float("nan")
+                        x /= float(r["ke0"])
                     else:
                         x *= scale
                     cells.append(f"{x:.3g}")
