@@ -258,6 +258,24 @@ add_test(NAME verify:cylinder_entry-study
   COMMAND sh -c "rm -rf $0 && /usr/bin/python3 $1/scripts/study.py $1/test/data/entry.study.xml --output $0 --plunge $2 > $0.first.log 2>&1; /usr/bin/python3 $1/scripts/study.py $1/test/data/entry.study.xml --output $0 --plunge $2 > $0.second.log 2>&1; /usr/bin/python3 $1/test/entry_study_check.py $0 $0.second.log"
           ${PLUNGE_ENTRY_STUDY} ${PROJECT_SOURCE_DIR} $<TARGET_FILE:plunge>)
 set_tests_properties(verify:cylinder_entry-study PROPERTIES LABELS verification TIMEOUT 600 FIXTURES_SETUP entry_study)
+# The entry scene's lattice, kernel and h keep the water's rows from sliding under pressure (the row
+# model, examples/hydrostatic_tank/sliding_modes.py --ideal): the square lattice with Wendland C2 at
+# h = 1.5 dx, which slid along the tank's walls at D/40 and blew spin157 up, is caught. A guard that
+# costs seconds where a D/10 run would not show the sliding within CI's time (examples/cylinder_entry/README.md).
+foreach(variant stiff slides)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/entry-rows-${variant})
+  set(sets --set "Geometry/Particle Spacing=0.00254" --set "Time Stepping/End Time=1e-6")
+  if(variant STREQUAL slides)
+    list(APPEND sets --set "Geometry/Lattice=Square" --set "Kernel/Type=Wendland C2" --set "Kernel/Smoothing Length Factor=1.5")
+    set(pattern "Square lattice, Wendland C2, h = 1.5 dx: .*SLIDES.*exit status 1")
+  else()
+    set(pattern "Hexagonal lattice, Wendland C4, h = 2 dx: lowest sliding eigenvalue of the ideal rows [+][0-9.]+ 1/s.2 .stable.*exit status 0")
+  endif()
+  add_test(NAME check:cylinder_entry-rows-${variant}
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh sh -c "rm -rf $0 && p=$1 && shift && \"$p\" run ${PROJECT_SOURCE_DIR}/examples/cylinder_entry/circle.xml --output $0 \"$@\" > $0.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/sliding_modes.py $0 --ideal"
+            ${dir} $<TARGET_FILE:plunge> ${sets})
+  set_tests_properties(check:cylinder_entry-rows-${variant} PROPERTIES LABELS verification PASS_REGULAR_EXPRESSION "${pattern}")
+endforeach()
 # Its circle kept by scripts/keep_histories.py (gzipped histories, its summary row) gives the same
 # measurements as the run folder; a failed case is refused.
 add_test(NAME unit:keep-histories

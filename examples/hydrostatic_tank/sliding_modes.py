@@ -11,6 +11,8 @@ mode that grows at sqrt(-lambda) per second. It is evaluated twice: on the rows 
 (mean height and pressure of each row, middle half of the tank) and on the ideal lattice with
 p = rho g (depth + c/2), c the row spacing.
 Usage: sliding_modes.py DIR [--rows 10]
+       sliding_modes.py DIR --ideal  (only the run's ideal lattice, from DIR/scene.resolved.xml: exit
+                                   status 1 if its rows slide; a guard for scenes that must keep still)
        sliding_modes.py --scan    (ideal-lattice stability for both kernels, both lattices, h = 1.3 ... 3 dx)
        sliding_modes.py --scan3d  (the same in 3D: layers of the cubic, face-centred cubic and body-centred
                                    tetragonal lattices)
@@ -223,20 +225,55 @@ def layers_from_snapshot(y, p, mid, c, n):
 
 def snapshot3d(args, kernel, dx, h, snap, y, p, mid):
     """The 3D tank: its top layers' heights and pressures in the row model (stiffness3d)."""
-    fcc = vc.read_param(args.dir, "Lattice", within="Geometry", default="Square") == "Face Centred Cubic"
-    s = dx
-    if fcc:  # core/Lattice.cpp fits the step to the first fluid box (here: its height)
+    name = vc.read_param(args.dir, "Lattice", within="Geometry", default="Square")
+    ratio = {"Face Centred Cubic": np.sqrt(2.0)}.get(name)
+    if name == "Body Centred Tetragonal":
+        ratio = vc.read_param(args.dir, "Axial Ratio", within="Geometry")
+    s = dz = dx
+    if ratio is not None:  # core/Lattice.cpp fits the vertical step to the first fluid box (here: its height)
+        q = ratio / np.sqrt(2.0)
+        s = dx / (2.0 * q) ** (1.0 / 3.0)
         H = float(vc.read_param(args.dir, "Upper Corner", within="Water")[-1] - vc.read_param(args.dir, "Lower Corner", within="Water")[-1])
-        s = H / max(1.0, np.round(H / (dx / 2.0 ** (1.0 / 3.0))))
-    lattice = "fcc" if fcc else "square"
-    Y, P = layers_from_snapshot(y, p, mid, s, int(np.ceil(2 * h / s)) + args.rows + 4)
-    print(f"snapshot t = {snap['time']:.4g} s; dx = {dx:g}, h = {h / dx:g} dx, {kernel}, {lattice} lattice "
-          f"(layers {s / dx:.4f} dx apart)")
-    print("top layer spacings / layer spacing: " + " ".join(f"{v:.3f}" for v in (-np.diff(Y[:args.rows + 1]) / s)[:8]))
-    print("top layer pressures / (rho g (depth + s/2)): " +
-          " ".join(f"{P[k] / (RHO * G * (Y[0] - Y[k] + s / 2)):.3f}" for k in range(6)))
+        dz = H / max(1.0, np.round(H / (q * s)))
+    lattice = "square" if ratio is None else "fcc"
+    Y, P = layers_from_snapshot(y, p, mid, dz, int(np.ceil(2 * h / dz)) + args.rows + 4)
+    print(f"snapshot t = {snap['time']:.4g} s; dx = {dx:g}, h = {h / dx:g} dx, {kernel}, {name} lattice "
+          f"(layers {dz / dx:.4f} dx apart)")
+    print("top layer spacings / layer spacing: " + " ".join(f"{v:.3f}" for v in (-np.diff(Y[:args.rows + 1]) / dz)[:8]))
+    print("top layer pressures / (rho g (depth + dz/2)): " +
+          " ".join(f"{P[k] / (RHO * G * (Y[0] - Y[k] + dz / 2)):.3f}" for k in range(6)))
     report("snapshot layers", stiffness3d(kernel, lattice, s, h, Y, P, args.rows))
-    report("ideal lattice", ideal3d(kernel, lattice, s, h, args.rows))
+    report("ideal lattice", ideal3d(kernel, lattice, s, h, args.rows, dz))
+
+
+def ideal_for_run(out_dir, rows):
+    """The lowest sliding eigenvalue of the ideal lattice, kernel and h of a run (its
+    scene.resolved.xml, no snapshot needed), and a description. A guard for scenes whose water must
+    keep still: a negative value is a lattice whose rows slide under pressure."""
+    kernel = vc.read_param(out_dir, "Type", within="Kernel", default="Wendland C2")
+    if kernel not in ("Wendland C2", "Wendland C4"):
+        raise SystemExit(f"{out_dir}: Kernel/Type = {kernel}; this diagnostic implements Wendland C2 and C4")
+    dx = vc.read_param(out_dir, "Particle Spacing")
+    h = vc.read_param(out_dir, "Smoothing Length Factor", within="Kernel", default=1.5) * dx
+    lattice = vc.read_param(out_dir, "Lattice", within="Geometry", default="Square")
+    dim = vc.read_param(out_dir, "Dimension", within="Domain")
+    if dim == 2 and lattice in ("Square", "Hexagonal"):
+        a0 = dx * (4.0 / 3.0) ** 0.25
+        a, c = (dx, dx) if lattice == "Square" else (a0, dx * dx / a0)
+        value = ideal(kernel, a, c, h, lattice == "Hexagonal", rows)
+    elif dim == 3 and lattice in ("Square", "Face Centred Cubic", "Body Centred Tetragonal"):
+        ratio = {"Square": None, "Face Centred Cubic": np.sqrt(2.0)}.get(lattice)
+        if lattice == "Body Centred Tetragonal":
+            ratio = vc.read_param(out_dir, "Axial Ratio", within="Geometry")
+        if ratio is None:
+            value = np.linalg.eigvals(ideal3d(kernel, "square", dx, h, rows)).real.min()
+        else:
+            q = ratio / np.sqrt(2.0)
+            s = dx / (2.0 * q) ** (1.0 / 3.0)
+            value = np.linalg.eigvals(ideal3d(kernel, "fcc", s, h, rows, q * s)).real.min()
+    else:
+        raise SystemExit(f"{out_dir}: the row model has no {dim}D '{lattice}' lattice")
+    return value, f"{lattice} lattice, {kernel}, h = {h / dx:g} dx"
 
 
 def main():
@@ -247,7 +284,16 @@ def main():
     ap.add_argument("--scan3d", action="store_true", help="the same for the 3D lattices (cubic, face-centred cubic, body-centred tetragonal)")
     ap.add_argument("--cross3d", action="store_true",
                     help="3D: the force along the surface from a horizontal pressure curvature, per lattice")
+    ap.add_argument("--ideal", action="store_true",
+                    help="only the run's ideal lattice (scene.resolved.xml): exit status 1 if its rows slide")
     args = ap.parse_args()
+    if args.ideal:
+        if args.dir is None:
+            ap.error("--ideal needs a run directory")
+        value, what = ideal_for_run(args.dir, args.rows)
+        verdict = "stable" if value > 0 else f"SLIDES, grows at {np.sqrt(-value):.2f} /s"
+        print(f"{args.dir}: {what}: lowest sliding eigenvalue of the ideal rows {value:+.3f} 1/s^2 ({verdict})")
+        return 0 if value > 0 else 1
     if args.scan:
         return scan(args.rows)
     if args.scan3d:
@@ -289,4 +335,4 @@ def main():
     report("ideal lattice", stiffness(kernel, Y[0] - k * c, RHO * G * (k + 0.5) * c, offsets, a, a * c, h, args.rows))
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
