@@ -172,7 +172,7 @@ RCP<const ParameterList> sceneValidParameters() {
             "0.79 dx apart, fitted to the first fluid box (an even number of steps along a periodic axis, "
             "which that box must span), volume dx^3 each; Body Centred Tetragonal (3D): the same construction "
             "with its square layers c/2 apart for the Axial Ratio c/a (sqrt(2): face-centred cubic), fitted "
-            "likewise; Close Packed Layers (3D): the same lattice with its "
+            "likewise; Close Packed Layers (3D): the face-centred cubic lattice with its "
             "close-packed planes horizontal (triangle-lattice layers 0.92 dx apart, stacked A B C), fitted "
             "likewise. On the staggered lattices "
             "particles sit in the hollows of the layer below, which keeps layers at rest from sliding "
@@ -180,8 +180,9 @@ RCP<const ParameterList> sceneValidParameters() {
             oneOf(latticeNames()));
     geo.set("Axial Ratio", 1.8,
             "Body Centred Tetragonal: c/a, twice the layer spacing over the square layers' edge (sqrt(2) = 1.414: "
-            "face-centred cubic, 1: body-centred cubic); 1.8 with Wendland C4 at h = 2 dx keeps a walled 3D tank "
-            "at rest (examples/hydrostatic_tank)",
+            "face-centred cubic, 1: body-centred cubic); at 1.8 with Wendland C4 at h = 2 dx the layers under a "
+            "free surface have the Shepard sums of the 2D hexagonal tank and resist sliding "
+            "(examples/hydrostatic_tank, where a walled 3D tank still moves)",
             atLeast(0.5, 4.0));
     ParameterList& blocks = geo.sublist(
         "Blocks", false,
