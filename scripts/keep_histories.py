@@ -49,29 +49,36 @@ def keep(study_dir, cases, archive):
     if problems:
         raise SystemExit("keep_histories.py: nothing written:\n  " + "\n  ".join(problems))
 
-    kept_columns, kept = read_summary(os.path.join(archive, "summary.csv"))
-    if kept_columns and kept_columns != columns:
-        raise SystemExit(f"{archive}/summary.csv has other columns than {study_dir}/summary.csv: "
-                         "the study's summary changed; keep the cases in a new folder")
     for c in cases:
-        target = os.path.join(archive, "cases", c)
-        os.makedirs(target, exist_ok=True)
-        for h in HISTORIES:
-            with open(os.path.join(study_dir, "cases", c, h), "rb") as src, gzip.open(os.path.join(target, h + ".gz"), "wb") as dst:
-                shutil.copyfileobj(src, dst)
-        names = [r["case"] for r in kept]
-        if c in names:
-            kept[names.index(c)] = by_name[c]  # in its place: the archive keeps the study's order
-        else:
-            kept.append(by_name[c])
-        print(f"kept {c} in {target}")
+        keep_case(os.path.join(study_dir, "cases", c), by_name[c], columns, archive)
+
+
+def keep_case(case_dir, row, columns, archive):
+    """One finished case: its histories from CASE_DIR, gzipped, into ARCHIVE/cases/NAME, and its
+    summary ROW (columns COLUMNS, as study.py writes them) in place in ARCHIVE/summary.csv.
+    scripts/study.py --keep calls this as each case finishes."""
+    kept_columns, kept = read_summary(os.path.join(archive, "summary.csv"))
+    if kept_columns and kept_columns != list(columns):
+        raise SystemExit(f"{archive}/summary.csv has other columns than the study's summary: "
+                         "the study's summary changed; keep the cases in a new folder")
+    name = row["case"]
+    target = os.path.join(archive, "cases", name)
+    os.makedirs(target, exist_ok=True)
+    for h in HISTORIES:
+        with open(os.path.join(case_dir, h), "rb") as src, gzip.open(os.path.join(target, h + ".gz"), "wb") as dst:
+            shutil.copyfileobj(src, dst)
+    names = [r["case"] for r in kept]
+    if name in names:
+        kept[names.index(name)] = row  # in its place: the archive keeps the study's order
+    else:
+        kept.append(row)
     tmp = os.path.join(archive, "summary.csv.tmp")
     with open(tmp, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=columns)
+        w = csv.DictWriter(f, fieldnames=list(columns))
         w.writeheader()
         w.writerows(kept)
     os.replace(tmp, os.path.join(archive, "summary.csv"))
-    print(f"summary: {os.path.join(archive, 'summary.csv')} ({len(kept)} cases)")
+    print(f"kept {name} in {target}; summary: {os.path.join(archive, 'summary.csv')} ({len(kept)} cases)")
 
 
 def main():

@@ -3,6 +3,7 @@
 
     study.py STUDY.xml [--output DIR] [--jobs N] [--set PATH=VALUE]... [--only NAME,...] [--ranks N]
                        [--threads N] [--force] [--retry-failed] [--analyse-only] [--list] [--plunge BINARY]
+                       [--keep ARCHIVE]
 
 The study file (NAME.study.xml) is a Teuchos XML ParameterList (examples/cylinder_entry/paper.study.xml):
     Output             folder of the study (relative to the current directory; --output wins)
@@ -21,7 +22,9 @@ the same command (kept in cases/NAME/study_case.json: a case is known by its com
 editing a scene file run it again with --force --only NAME; --retry-failed runs the failed ones
 again); an interrupted one continues from its last checkpoint (every case writes one every
 200 steps). A case that fails is reported in the summary with its message while the
-others go on. Progress: one line per running case every 20 s (simulated time, %, ETA).
+others go on. Progress: one line per running case every 20 s (simulated time, %, ETA). --keep
+ARCHIVE keeps each case that finishes ok in ARCHIVE at once (scripts/keep_histories.py: its histories,
+gzipped, and its summary row), for studies longer than the life of their run folders.
 
 Writes into DIR: summary.csv (one row per case, scripts/water_entry.py's measurements: peak probe
 pressure and its time, the probe pressure at 1 and 5 ms, penetration and velocity at fixed times, seal time/depth/type, energy
@@ -45,6 +48,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import validation_common as vc  # noqa: E402
+import keep_histories  # noqa: E402
 import water_entry  # noqa: E402
 
 CHECKPOINT_EVERY = 200
@@ -219,7 +223,26 @@ class Case:
         return True
 
 
-def run_cases(cases, jobs, cores, threads_per_case=0, ranks=1):
+def summary_row(c):
+    """A case's row of summary.csv (floats to 6 digits, as written) and, when it finished ok and its
+    output could be analysed, scripts/water_entry.py's (histories, measurements)."""
+    row = {"case": c.name, "status": c.status, "error": c.error, "run_time_s": c.wall_s,
+           "fallback_steps": c.fallback_steps}
+    analysed = None
+    if c.status == "ok":
+        try:
+            h, m = water_entry.analyse(c.dir)
+            rows_m = dict(m)
+            for k, v in m["phases"].items():
+                rows_m["t_" + k.replace("-", "_").replace(" ", "_")] = v
+            row.update({k: v for k, v in rows_m.items() if k in SUMMARY_COLUMNS})
+            analysed = (h, m)
+        except Exception as e:  # a broken output is reported like a failed run
+            row.update(status="failed", error=f"analysis: {e}")
+    return {k: (f"{v:.6g}" if isinstance(v, float) else str(v)) for k, v in row.items()}, analysed
+
+
+def run_cases(cases, jobs, cores, threads_per_case=0, ranks=1, on_finished=None):
     pending = [c for c in cases if c.status == "pending"]
     running = []
     last = 0.0
@@ -236,6 +259,8 @@ def run_cases(cases, jobs, cores, threads_per_case=0, ranks=1):
             if c.poll():
                 running.remove(c)
                 print(f"[study] {c.name}: {c.status} in {c.wall_s:.0f} s{': ' + c.error if c.error else ''}", flush=True)
+                if on_finished:
+                    on_finished(c)
         if running and time.time() - last > 20:
             last = time.time()
             done = sum(1 for c in cases if c.status in ("ok", "failed"))
@@ -326,6 +351,8 @@ def main():
     ap.add_argument("--list", action="store_true", help="read the study file, list its cases and stop")
     ap.add_argument("--ranks", type=int, default=1, help="MPI ranks per case (default 1: no mpirun)")
     ap.add_argument("--plunge", default=os.path.join(vc.ROOT, "build", "plunge"))
+    ap.add_argument("--keep", help="archive folder: each case that finishes ok is kept there at once "
+                    "(scripts/keep_histories.py: its histories, gzipped, and its summary row)")
     a = ap.parse_args()
     if a.ranks < 1:
         raise StudyError(f"--ranks {a.ranks}: at least 1")
@@ -360,13 +387,20 @@ def main():
                 c.status, c.error = "pending", ""
             else:
                 print(f"[study] {c.name}: already {c.status}, skipped", flush=True)
+    def keep_finished(c):
+        # --keep: the case's histories and summary row go to the archive as soon as it has finished
+        # ok, so a session that ends before the study does keeps what it ran.
+        row, analysed = summary_row(c)
+        if analysed:
+            keep_histories.keep_case(c.dir, row, SUMMARY_COLUMNS, a.keep)
+
     if not a.analyse_only:
         def interrupt(signum, frame):
             raise KeyboardInterrupt
         signal.signal(signal.SIGINT, interrupt)  # also when started in the background (SIGINT ignored)
         signal.signal(signal.SIGTERM, interrupt)
         try:
-            run_cases(cases, jobs, cores, a.threads, a.ranks)
+            run_cases(cases, jobs, cores, a.threads, a.ranks, keep_finished if a.keep else None)
         except KeyboardInterrupt:
             # Each running case finishes its step, writes its checkpoint and stops.
             for c in cases:
@@ -381,25 +415,15 @@ def main():
 
     results, rows = {}, []
     for c in every:
-        row = {"case": c.name, "status": c.status, "error": c.error, "run_time_s": c.wall_s,
-               "fallback_steps": c.fallback_steps}
-        if c.status == "ok":
-            try:
-                h, m = water_entry.analyse(c.dir)
-                rows_m = dict(m)
-                for k, v in m["phases"].items():
-                    rows_m["t_" + k.replace("-", "_").replace(" ", "_")] = v
-                row.update({k: v for k, v in rows_m.items() if k in SUMMARY_COLUMNS})
-                results[c.name] = (h, m)
-            except Exception as e:  # a broken output is reported like a failed run
-                row.update(status="failed", error=f"analysis: {e}")
+        row, analysed = summary_row(c)
+        if analysed:
+            results[c.name] = analysed
         rows.append(row)
     os.makedirs(out, exist_ok=True)
     with open(os.path.join(out, "summary.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=SUMMARY_COLUMNS)
         w.writeheader()
-        for r in rows:
-            w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
+        w.writerows(rows)
     print(f"[study] summary: {os.path.join(out, 'summary.csv')}")
     if results:
         files = comparison_plots(results, os.path.join(out, "figures"), groups)

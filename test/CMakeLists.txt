@@ -255,7 +255,7 @@ plunge_unit_test(test_cavity unit SOURCES CavityTest.cpp)
 # the second invocation must skip both; the cavity analysis must obey incompressibility.
 set(PLUNGE_ENTRY_STUDY ${CMAKE_CURRENT_BINARY_DIR}/entry_study)
 add_test(NAME verify:cylinder_entry-study
-  COMMAND sh -c "rm -rf $0 && /usr/bin/python3 $1/scripts/study.py $1/test/data/entry.study.xml --output $0 --plunge $2 > $0.first.log 2>&1; /usr/bin/python3 $1/scripts/study.py $1/test/data/entry.study.xml --output $0 --plunge $2 > $0.second.log 2>&1; /usr/bin/python3 $1/test/entry_study_check.py $0 $0.second.log"
+  COMMAND sh -c "rm -rf $0 $0.kept && /usr/bin/python3 $1/scripts/study.py $1/test/data/entry.study.xml --output $0 --plunge $2 --keep $0.kept > $0.first.log 2>&1; /usr/bin/python3 $1/scripts/study.py $1/test/data/entry.study.xml --output $0 --plunge $2 > $0.second.log 2>&1; /usr/bin/python3 $1/test/entry_study_check.py $0 $0.second.log"
           ${PLUNGE_ENTRY_STUDY} ${PROJECT_SOURCE_DIR} $<TARGET_FILE:plunge>)
 set_tests_properties(verify:cylinder_entry-study PROPERTIES LABELS verification TIMEOUT 600 FIXTURES_SETUP entry_study)
 # The entry scene's lattice, kernel and h keep the water's rows from sliding under pressure (the row
@@ -277,7 +277,7 @@ foreach(variant stiff slides)
   set_tests_properties(check:cylinder_entry-rows-${variant} PROPERTIES LABELS verification PASS_REGULAR_EXPRESSION "${pattern}")
 endforeach()
 # Its circle kept by scripts/keep_histories.py (gzipped histories, its summary row) gives the same
-# measurements as the run folder; a failed case is refused.
+# measurements as the run folder; a failed case is refused; study.py --keep kept it as it finished.
 add_test(NAME unit:keep-histories
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/keep_histories_check.py ${PLUNGE_ENTRY_STUDY} ${CMAKE_CURRENT_BINARY_DIR}/keep-histories)
 set_tests_properties(unit:keep-histories PROPERTIES LABELS unit FIXTURES_REQUIRED entry_study)

@@ -4,7 +4,9 @@
 - the kept (gzipped) histories give scripts/water_entry.py's measurements exactly as the run folder
   does, and the archive's summary.csv holds the case's row as the study wrote it;
 - keeping a case again replaces its row (one row per case);
-- a failed case is refused and nothing is written.
+- a failed case is refused and nothing is written;
+- study.py --keep (STUDY_DIR.kept, the ctest study's first run) kept the circle as it finished, with
+  the same row and measurements, and not the failed case.
 Usage: keep_histories_check.py STUDY_DIR WORK_DIR. Exit status 0 when all hold.
 """
 import csv
@@ -71,6 +73,17 @@ def main():
         failures.append(f"the failed case was not refused: exit {r.returncode}, {r.stderr.strip()}")
     if open(os.path.join(archive, "summary.csv")).read() != before or os.path.exists(os.path.join(archive, "cases", "too_thin")):
         failures.append("refusing the failed case still wrote to the archive")
+    # study.py --keep (the first run of the ctest study): the circle kept as it finished, its row as
+    # the study's summary wrote it; the failed case not kept.
+    at_once = study + ".kept"
+    if rows(os.path.join(at_once, "summary.csv")) != study_row:
+        failures.append(f"study.py --keep: {at_once}/summary.csv is not the study's row of the circle")
+    else:
+        _, kept_at_once = water_entry.analyse(os.path.join(at_once, "cases", "circle"))
+        if not same(run, kept_at_once):
+            failures.append("study.py --keep: the kept circle's measurements differ from the run folder's")
+    if os.path.exists(os.path.join(at_once, "cases", "too_thin")):
+        failures.append("study.py --keep kept the failed case")
     for f in failures:
         print("FAIL:", f)
     print(f"keep-histories: {len(run)} measurements of the circle identical from the kept histories"
