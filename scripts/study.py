@@ -392,8 +392,16 @@ def main():
         # ok, so a session that ends before the study does keeps what it ran.
         row, analysed = summary_row(c)
         if analysed:
-            keep_histories.keep_case(c.dir, row, SUMMARY_COLUMNS, a.keep)
+            try:
+                keep_histories.keep_case(c.dir, row, SUMMARY_COLUMNS, a.keep)
+            except (SystemExit, OSError) as e:  # the other cases go on; the run folder still holds it
+                print(f"[study] {c.name}: not kept in {a.keep}: {e}", flush=True)
 
+    if a.keep:  # refused before anything runs: an archive of another summary layout
+        kept_columns, _ = keep_histories.read_summary(os.path.join(a.keep, "summary.csv"))
+        if kept_columns and kept_columns != SUMMARY_COLUMNS:
+            raise StudyError(f"--keep {a.keep}: its summary.csv has other columns than this study's; keep the "
+                             "cases in a new folder")
     if not a.analyse_only:
         def interrupt(signum, frame):
             raise KeyboardInterrupt
