@@ -31,6 +31,14 @@ def read_summary(path):
         return list(r.fieldnames or []), list(r)
 
 
+def require_columns(archive, columns):
+    """Refuses (SystemExit) an archive whose summary.csv has other columns than COLUMNS."""
+    kept_columns, _ = read_summary(os.path.join(archive, "summary.csv"))
+    if kept_columns and kept_columns != list(columns):
+        raise SystemExit(f"{archive}/summary.csv has other columns than the study's summary: "
+                         "the study's summary changed; keep the cases in a new folder")
+
+
 def keep(study_dir, cases, archive):
     columns, rows = read_summary(os.path.join(study_dir, "summary.csv"))
     if not rows:
@@ -57,10 +65,8 @@ def keep_case(case_dir, row, columns, archive):
     """One finished case: its histories from CASE_DIR, gzipped, into ARCHIVE/cases/NAME, and its
     summary ROW (columns COLUMNS, as study.py writes them) in place in ARCHIVE/summary.csv.
     scripts/study.py --keep calls this as each case finishes."""
-    kept_columns, kept = read_summary(os.path.join(archive, "summary.csv"))
-    if kept_columns and kept_columns != list(columns):
-        raise SystemExit(f"{archive}/summary.csv has other columns than the study's summary: "
-                         "the study's summary changed; keep the cases in a new folder")
+    require_columns(archive, columns)
+    _, kept = read_summary(os.path.join(archive, "summary.csv"))
     name = row["case"]
     target = os.path.join(archive, "cases", name)
     os.makedirs(target, exist_ok=True)

@@ -387,10 +387,12 @@ def main():
                 c.status, c.error = "pending", ""
             else:
                 print(f"[study] {c.name}: already {c.status}, skipped", flush=True)
+    summaries = {}  # case name -> summary_row, for the cases analysed as they finished
+
     def keep_finished(c):
         # --keep: the case's histories and summary row go to the archive as soon as it has finished
         # ok, so a session that ends before the study does keeps what it ran.
-        row, analysed = summary_row(c)
+        row, analysed = summaries[c.name] = summary_row(c)
         if analysed:
             try:
                 keep_histories.keep_case(c.dir, row, SUMMARY_COLUMNS, a.keep)
@@ -398,10 +400,7 @@ def main():
                 print(f"[study] {c.name}: not kept in {a.keep}: {e}", flush=True)
 
     if a.keep:  # refused before anything runs: an archive of another summary layout
-        kept_columns, _ = keep_histories.read_summary(os.path.join(a.keep, "summary.csv"))
-        if kept_columns and kept_columns != SUMMARY_COLUMNS:
-            raise StudyError(f"--keep {a.keep}: its summary.csv has other columns than this study's; keep the "
-                             "cases in a new folder")
+        keep_histories.require_columns(a.keep, SUMMARY_COLUMNS)
     if not a.analyse_only:
         def interrupt(signum, frame):
             raise KeyboardInterrupt
@@ -423,7 +422,7 @@ def main():
 
     results, rows = {}, []
     for c in every:
-        row, analysed = summary_row(c)
+        row, analysed = summaries.get(c.name) or summary_row(c)
         if analysed:
             results[c.name] = analysed
         rows.append(row)

@@ -146,13 +146,41 @@ def ideal3d(kernel, lattice, s, h, n_layers, dz=None):
     return stiffness3d(kernel, lattice, s, h, -k * dz, RHO * G * (k + 0.5) * dz, n_layers)
 
 
+def staggered_steps(dx, axial_ratio):
+    """In-plane grid step s and layer spacing dz of the cube-axes construction at axial ratio c/a
+    (sqrt(2): face-centred cubic): q = (c/a) / sqrt(2), s = dx / (2 q)^(1/3), dz = q s (core/Lattice.cpp)."""
+    q = axial_ratio / np.sqrt(2.0)
+    s = dx / (2.0 * q) ** (1.0 / 3.0)
+    return s, q * s
+
+
+def run_axial_ratio(out_dir):
+    """The axial ratio c/a of a 3D run's lattice (None: Square) from its scene.resolved.xml."""
+    name = vc.read_param(out_dir, "Lattice", within="Geometry", default="Square")
+    if name == "Square":
+        return None
+    if name == "Face Centred Cubic":
+        return np.sqrt(2.0)
+    if name == "Body Centred Tetragonal":
+        return vc.read_param(out_dir, "Axial Ratio", within="Geometry")
+    raise SystemExit(f"{out_dir}: the row model has no 3D '{name}' lattice")
+
+
+def run_kernel(out_dir):
+    """Kernel type, dx and h of a run (Wendland C2 or C4 only)."""
+    kernel = vc.read_param(out_dir, "Type", within="Kernel", default="Wendland C2")
+    if kernel not in ("Wendland C2", "Wendland C4"):
+        raise SystemExit(f"{out_dir}: Kernel/Type = {kernel}; this diagnostic implements Wendland C2 and C4")
+    dx = vc.read_param(out_dir, "Particle Spacing")
+    return kernel, dx, vc.read_param(out_dir, "Smoothing Length Factor", within="Kernel", default=1.5) * dx
+
+
 def scan3d(n_layers, axial_ratio=1.8):
     """Cubic, face-centred cubic and body-centred tetragonal (the fcc construction with its layers
     q s apart, q = (c/a) / sqrt(2), s = dx / (2 q)^(1/3); core/Lattice.hpp)."""
     dx = 0.02
-    q = axial_ratio / np.sqrt(2.0)
-    lattices = {"cubic": ("square", dx, dx), "fcc": ("fcc", dx / 2.0 ** (1.0 / 3.0), None),
-                f"bct {axial_ratio:g}": ("fcc", dx / (2.0 * q) ** (1.0 / 3.0), q * dx / (2.0 * q) ** (1.0 / 3.0))}
+    lattices = {"cubic": ("square", dx, dx), "fcc": ("fcc", *staggered_steps(dx, np.sqrt(2.0))),
+                f"bct {axial_ratio:g}": ("fcc", *staggered_steps(dx, axial_ratio))}
     print("3D: lowest sliding eigenvalue [1/s^2] of the top layers on the ideal lattice (negative: they slide)")
     print("h/dx    " + "  ".join(f"{k[-2:]} {l:9s}" for k in ("Wendland C2", "Wendland C4") for l in lattices))
     for hf in (1.3, 1.5, 1.75, 2.0, 2.5):
@@ -172,10 +200,9 @@ def layer_points3d(lattice, dx, k, m=10):
         c = a * np.sqrt(3.0) / 2.0
         pts = np.stack([i * a + (j % 2) * a / 2 + (k % 3) * a / 2, j * c + (k % 3) * c / 3], -1).reshape(-1, 2)
         return pts, a * np.sqrt(2.0 / 3.0)
-    q = (np.sqrt(2.0) if lattice == "fcc" else float(lattice.split()[1])) / np.sqrt(2.0)
-    s = dx / (2.0 * q) ** (1.0 / 3.0)
+    s, dz = staggered_steps(dx, np.sqrt(2.0) if lattice == "fcc" else float(lattice.split()[1]))
     keep = ((i + j + k) % 2 == 0).reshape(-1)
-    return np.stack([i * s, j * s], -1).reshape(-1, 2)[keep], q * s
+    return np.stack([i * s, j * s], -1).reshape(-1, 2)[keep], dz
 
 
 def cross3d(dx=0.02):
@@ -226,15 +253,12 @@ def layers_from_snapshot(y, p, mid, c, n):
 def snapshot3d(args, kernel, dx, h, snap, y, p, mid):
     """The 3D tank: its top layers' heights and pressures in the row model (stiffness3d)."""
     name = vc.read_param(args.dir, "Lattice", within="Geometry", default="Square")
-    ratio = {"Face Centred Cubic": np.sqrt(2.0)}.get(name)
-    if name == "Body Centred Tetragonal":
-        ratio = vc.read_param(args.dir, "Axial Ratio", within="Geometry")
+    ratio = run_axial_ratio(args.dir)
     s = dz = dx
     if ratio is not None:  # core/Lattice.cpp fits the vertical step to the first fluid box (here: its height)
-        q = ratio / np.sqrt(2.0)
-        s = dx / (2.0 * q) ** (1.0 / 3.0)
+        s, dz0 = staggered_steps(dx, ratio)
         H = float(vc.read_param(args.dir, "Upper Corner", within="Water")[-1] - vc.read_param(args.dir, "Lower Corner", within="Water")[-1])
-        dz = H / max(1.0, np.round(H / (q * s)))
+        dz = H / max(1.0, np.round(H / dz0))
     lattice = "square" if ratio is None else "fcc"
     Y, P = layers_from_snapshot(y, p, mid, dz, int(np.ceil(2 * h / dz)) + args.rows + 4)
     print(f"snapshot t = {snap['time']:.4g} s; dx = {dx:g}, h = {h / dx:g} dx, {kernel}, {name} lattice "
@@ -250,27 +274,21 @@ def ideal_for_run(out_dir, rows):
     """The lowest sliding eigenvalue of the ideal lattice, kernel and h of a run (its
     scene.resolved.xml, no snapshot needed), and a description. A guard for scenes whose water must
     keep still: a negative value is a lattice whose rows slide under pressure."""
-    kernel = vc.read_param(out_dir, "Type", within="Kernel", default="Wendland C2")
-    if kernel not in ("Wendland C2", "Wendland C4"):
-        raise SystemExit(f"{out_dir}: Kernel/Type = {kernel}; this diagnostic implements Wendland C2 and C4")
-    dx = vc.read_param(out_dir, "Particle Spacing")
-    h = vc.read_param(out_dir, "Smoothing Length Factor", within="Kernel", default=1.5) * dx
+    kernel, dx, h = run_kernel(out_dir)
     lattice = vc.read_param(out_dir, "Lattice", within="Geometry", default="Square")
     dim = vc.read_param(out_dir, "Dimension", within="Domain")
     if dim == 2 and lattice in ("Square", "Hexagonal"):
         a0 = dx * (4.0 / 3.0) ** 0.25
         a, c = (dx, dx) if lattice == "Square" else (a0, dx * dx / a0)
         value = ideal(kernel, a, c, h, lattice == "Hexagonal", rows)
-    elif dim == 3 and lattice in ("Square", "Face Centred Cubic", "Body Centred Tetragonal"):
-        ratio = {"Square": None, "Face Centred Cubic": np.sqrt(2.0)}.get(lattice)
-        if lattice == "Body Centred Tetragonal":
-            ratio = vc.read_param(out_dir, "Axial Ratio", within="Geometry")
+    elif dim == 3:
+        ratio = run_axial_ratio(out_dir)
         if ratio is None:
-            value = np.linalg.eigvals(ideal3d(kernel, "square", dx, h, rows)).real.min()
+            K = ideal3d(kernel, "square", dx, h, rows)
         else:
-            q = ratio / np.sqrt(2.0)
-            s = dx / (2.0 * q) ** (1.0 / 3.0)
-            value = np.linalg.eigvals(ideal3d(kernel, "fcc", s, h, rows, q * s)).real.min()
+            s, dz = staggered_steps(dx, ratio)
+            K = ideal3d(kernel, "fcc", s, h, rows, dz)
+        value = np.linalg.eigvals(K).real.min()
     else:
         raise SystemExit(f"{out_dir}: the row model has no {dim}D '{lattice}' lattice")
     return value, f"{lattice} lattice, {kernel}, h = {h / dx:g} dx"
@@ -302,11 +320,7 @@ def main():
         return cross3d()
     if args.dir is None:
         ap.error("a run directory (or --scan) is needed")
-    kernel = vc.read_param(args.dir, "Type", within="Kernel", default="Wendland C2")
-    if kernel not in ("Wendland C2", "Wendland C4"):
-        raise SystemExit(f"{args.dir}: Kernel/Type = {kernel}; this diagnostic implements Wendland C2 and C4")
-    dx = vc.read_param(args.dir, "Particle Spacing")
-    h = vc.read_param(args.dir, "Smoothing Length Factor", within="Kernel", default=1.5) * dx
+    kernel, dx, h = run_kernel(args.dir)
     snap = vc.load_snapshot(vc.snapshot_paths(args.dir)[-1])
     fluid = snap["kind"] == 0
     pos, p = snap["position"][fluid], snap["pressure"][fluid]
