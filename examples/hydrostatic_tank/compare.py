@@ -8,7 +8,8 @@ surface (the top particle of their column of width 2 dx per horizontal axis, whi
 particle on the square, hexagonal and face-centred cubic lattices, whose neighbours in a layer are
 at most 1.12 dx apart) and at least 3 dx from every side wall.
 Targets: max |p - exact| / (rho g H) <= 1 %; max over the run of diagnostics max_speed
-< 1e-3 sqrt(g H); free-surface flatness (std of the top-layer heights about their mean) < 0.1 dx.
+< 1e-3 sqrt(g H); free-surface flatness (std of the top-layer heights about their mean, over the whole columns:
+a part column at the far side can miss the top layer of a staggered 3D lattice) < 0.1 dx.
 With Time Stepping/Settling Time the run starts at t < 0 with damped settling; the speed target
 is checked on t >= 0 (from rest at the settled state) and the settling phase is reported apart.
 Usage: compare.py DIR [--plot out.png]
@@ -72,8 +73,13 @@ def main():
         print(f"settling (t = {diag['time'][0] - diag['dt'][0]:.3g} ... 0 s, damped): max speed "
               f"{diag['max_speed'][settling].max():.4g} m/s, at t = 0 {diag['max_speed'][settling][-1]:.3g} m/s")
     vmax = float(diag["max_speed"][~settling].max())
-    flat = float(np.std(top))
-    print(f"top layer: {top.size} columns, mean height {top.mean():.5f} m, std {flat:.3g} m = {flat / dx:.3g} dx")
+    # Flatness over the whole columns only: a part column at the far side of a staggered lattice
+    # (3D) can hold no particle of the top layer, and its top is then the layer below.
+    whole = np.all((cols >= 0) & ((cols + 1) * 2 * dx <= np.array(widths) + 1e-9 * dx), axis=1)
+    surface = top[whole]
+    flat = float(np.std(surface))
+    print(f"top layer: {surface.size} whole columns of 2 dx, mean height {surface.mean():.5f} m, "
+          f"std {flat:.3g} m = {flat / dx:.3g} dx")
     print()
     ok = vc.check("max |p - exact| / (rho g H)", max_err, 0.01)
     ok &= vc.check("max speed over the run (t >= 0) [m/s]", vmax, 1e-3 * np.sqrt(G * H), strict=True)
