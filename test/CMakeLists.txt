@@ -115,6 +115,13 @@ foreach(variant hexagonal square)
 endforeach()
 set_tests_properties(verify:small-tank-square PROPERTIES
   PASS_REGULAR_EXPRESSION "FAIL  max speed over the run.*exit status 1")
+# The 3D hydrostatic tank without side walls (tank3d_periodic.xml: body-centred tetragonal, C4, h = 2 dx,
+# 0.6 m deep), 1 s of settling and 0.5 s from rest: compare.py's three targets (p within 1 %, speed below
+# 1e-3 sqrt(g H), a flat surface) decide. Measured: 0.61 %, 0.61 mm/s against 2.4 mm/s, 4e-12 dx.
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/verify-tank3d-periodic)
+add_test(NAME verify:tank3d-periodic
+  COMMAND sh -c "$<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/tank3d_periodic.xml --output ${dir} --threads 1 --set 'Time Stepping/Settling Time=1.0' --set 'Time Stepping/End Time=0.5' > ${dir}.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/compare.py ${dir} --plot ${dir}.png")
+set_tests_properties(verify:tank3d-periodic PROPERTIES LABELS verification TIMEOUT 900)
 # compare.py's flatness on a staggered 3D lattice: the initial body-centred tetragonal layers of the
 # periodic tank are flat, but the part column of 2 dx at the far side (0.28-0.30 m) holds no particle of
 # the top layer, and counted its top (the layer below) as the surface: std 0.116 dx, a false FAIL. One
@@ -295,6 +302,11 @@ endforeach()
 add_test(NAME unit:keep-histories
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/keep_histories_check.py ${PLUNGE_ENTRY_STUDY} ${CMAKE_CURRENT_BINARY_DIR}/keep-histories)
 set_tests_properties(unit:keep-histories PROPERTIES LABELS unit FIXTURES_REQUIRED entry_study)
+# examples/cylinder_entry/compare.py decides the statements that read only the summary rows for a case
+# kept without its histories, and skips, naming it, the one that reads them.
+add_test(NAME unit:entry-compare-rows
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/entry_compare_check.py ${PLUNGE_ENTRY_STUDY}.kept ${CMAKE_CURRENT_BINARY_DIR}/entry-compare-rows)
+set_tests_properties(unit:entry-compare-rows PROPERTIES LABELS unit FIXTURES_REQUIRED entry_study)
 # The same with each case on 2 MPI ranks (study.py --ranks 2): the body, its cavity log and the
 # failure message of the too-thin case come through mpirun.
 add_test(NAME verify:cylinder_entry-study-ranks

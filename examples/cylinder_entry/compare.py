@@ -3,8 +3,9 @@
 paper.study.xml (scripts/study.py), each AGREE or DISAGREE with the numbers behind it, and the
 summary as a Markdown table:
     compare.py STUDY_DIR [--table results.md]
-A statement whose cases are missing, failed or without their histories (a summary row kept by
-scripts/keep_histories.py without the case's files) is SKIPPED. The exit status is 0 (disagreeing with the
+A statement whose cases are missing or failed is SKIPPED; so is one that reads the histories
+(bodies.csv, diagnostics.csv) when a case has only its summary row (kept by
+scripts/keep_histories.py without the case's files). The others read only the summary rows. The exit status is 0 (disagreeing with the
 paper is a finding, not an error) unless no statement could be checked.
 """
 import argparse
@@ -35,9 +36,14 @@ def main():
             runs[name] = water_entry.analyse(case)
     lines = []
 
-    def statement(text, cases, test):
-        if not all(c in runs for c in cases):
-            lines.append(("SKIPPED", text, "cases missing: " + ", ".join(c for c in cases if c not in runs)))
+    def statement(text, cases, test, histories=False):
+        ok = {c for c, r in rows.items() if r["status"] == "ok"}
+        missing = [c for c in cases if c not in ok]
+        unkept = [c for c in cases if c in ok and c not in runs] if histories else []
+        if missing or unkept:
+            why = ([f"cases missing: {', '.join(missing)}"] if missing else []) + (
+                [f"histories missing (summary row only): {', '.join(unkept)}"] if unkept else [])
+            lines.append(("SKIPPED", text, "; ".join(why)))
             return
         agree, numbers = test()
         lines.append(("AGREE" if agree else "DISAGREE", text, numbers))
@@ -53,7 +59,8 @@ def main():
         ke = {c: at(c, "ke_body", 0.005) / runs[c][1]["ke0"] for c in SHAPES}
         return max(ke, key=ke.get) == "ar0.5", "body KE / entry KE at 5 ms: " + ", ".join(
             f"{c} {v:.3f}" for c, v in ke.items())
-    statement("AR 0.5 loses its kinetic energy more slowly at the start of the entry (figure 3)", SHAPES, ar05_slower)
+    statement("AR 0.5 loses its kinetic energy more slowly at the start of the entry (figure 3)", SHAPES, ar05_slower,
+              histories=True)
 
     def merge():
         # Where the shapes' bottom pressures are closest, (max - min) / mean over 0.5 ... 15 ms.
@@ -64,7 +71,7 @@ def main():
         return 0.005 <= times[i] <= 0.009, (
             f"closest at {times[i] * 1e3:.2f} ms (spread (max - min) / mean {spread[i]:.2f}); at 7 ms the spread is "
             f"{np.ptp(at7) / np.mean(at7):.2f} ({', '.join(f'{c} {p / 1e3:.2f}' for c, p in zip(SHAPES, at7))} kPa)")
-    statement("The bottom pressures of all shapes merge near 7 ms (figure 4)", SHAPES, merge)
+    statement("The bottom pressures of all shapes merge near 7 ms (figure 4)", SHAPES, merge, histories=True)
 
     def spin_lowers():
         peaks = {c: float(rows[c]["peak_pressure"]) for c in ("circle", "spin157", "spin200")}
@@ -73,7 +80,7 @@ def main():
     statement("Spin lowers the impact pressure (figure 10)", ["circle", "spin157", "spin200"], spin_lowers)
 
     def spin_slower():
-        pen = {c: float(rows[c]["penetration_20ms"]) / runs[c][1]["D"] for c in ("circle", "spin157", "spin200")}
+        pen = {c: float(rows[c]["penetration_20ms"]) / float(rows[c]["D"]) for c in ("circle", "spin157", "spin200")}
         return pen["spin200"] < pen["spin157"] < pen["circle"], "penetration / D at 20 ms: " + ", ".join(
             f"{c} {v:.3f}" for c, v in pen.items())
     statement("More spin, slower penetration (figure 11)", ["circle", "spin157", "spin200"], spin_slower)
@@ -83,10 +90,10 @@ def main():
         return e["spin200"] == min(e.values()), "fluid energy gained / entry KE at 40 ms: " + ", ".join(
             f"{c} {v:.3f}" for c, v in e.items())
     statement("The fastest spin gives the fluid the least energy (figure 12)", ["circle", "spin157", "spin200"],
-              spin_transfer)
+              spin_transfer, histories=True)
 
     def spin_delay():
-        t = {c: runs[c][1]["phases"]["widest"] for c in ("circle", "spin157", "spin200")}
+        t = {c: float(rows[c]["t_widest"]) for c in ("circle", "spin157", "spin200")}
         return t["spin157"] > t["circle"] and t["spin200"] > t["circle"], "largest cavity at: " + ", ".join(
             f"{c} {v * 1e3:.1f} ms" for c, v in t.items())
     statement("With spin the widest cavity (fluid-KE minimum) comes later (figure 12b)",
@@ -94,9 +101,10 @@ def main():
 
     def deep():
         r = rows["circle"]
+        D = float(r["D"])
         return r["seal_type"] == "deep", (f"seal {r['seal_type']} at {float(r['seal_time']) * 1e3:.1f} ms, "
-                                          f"{float(r['seal_depth']) / runs['circle'][1]['D']:.2f} D deep, "
-                                          f"{float(r['seal_to_body']) / runs['circle'][1]['D']:.2f} D above the body")
+                                          f"{float(r['seal_depth']) / D:.2f} D deep, "
+                                          f"{float(r['seal_to_body']) / D:.2f} D above the body")
     statement("The circle at Fr 4.6 seals deep, close to the cylinder (figure 1e)", ["circle"], deep)
 
     densities = ["rho500", "circle", "rho2000", "rho4000"]
@@ -106,7 +114,7 @@ def main():
         d = [float(rows[c]["seal_to_body"]) for c in densities]
         ok = all(np.isfinite(t)) and all(np.diff(t) > 0) and all(np.diff(d) > 0)
         return ok, "seal time, distance to the body / D: " + ", ".join(
-            f"{c} {ti * 1e3:.1f} ms {di / runs[c][1]['D']:.2f}" for c, ti, di in zip(densities, t, d))
+            f"{c} {ti * 1e3:.1f} ms {di / float(rows[c]['D']):.2f}" for c, ti, di in zip(densities, t, d))
     statement("Denser cylinders pinch off later and farther from the body (figure 15)", densities, density_later)
 
     for verdict, text, numbers in lines:
