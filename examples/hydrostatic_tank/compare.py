@@ -4,9 +4,9 @@ vertical (last) axis: y in 2D, z in 3D (rho = 1000, g = 9.81, H and the widths =
 block's Upper Corner; defaults 1.0).
 
 Only particles away from the first particle layer are compared: more than 1.5 dx below the free
-surface (the top particle of their column of width 2 dx per horizontal axis, which holds a top-layer
-particle on the square, hexagonal and face-centred cubic lattices, whose neighbours in a layer are
-at most 1.12 dx apart) and at least 3 dx from every side wall.
+surface (the top particle of their column of width 2 dx per horizontal axis, which, when the
+column is whole, holds a top-layer particle on the square, hexagonal, face-centred cubic and
+body-centred tetragonal lattices, whose neighbours in a layer are at most 1.12 dx apart) and at least 3 dx from every side wall.
 Targets: max |p - exact| / (rho g H) <= 1 %; max over the run of diagnostics max_speed
 < 1e-3 sqrt(g H); free-surface flatness (std of the top-layer heights about their mean, over the whole columns:
 a part column at the far side can miss the top layer of a staggered 3D lattice) < 0.1 dx.
