@@ -2,7 +2,8 @@
      sides and the bottom, on the face-centred cubic lattice. Target: p = rho g (H - z) within 1 %
      away from the first layer; max speed < 1e-3 sqrt(gH) = 1.7 mm/s over 5 000 steps after settling.
      NOT MET yet (README.md, "In 3D"): a cell sinking under the middle of the surface grows at about
-     2 /s after settling, on this lattice at h = 1.5 and 2 dx and with steps of 2 and 4 ms. -->
+     2 /s after settling, on this lattice at h = 1.5 and 2 dx and with steps of 2 and 4 ms. Without side
+     walls (tank3d_periodic.xml, body-centred tetragonal at h = 2 dx) the targets are met over 5 000 steps. -->
 <ParameterList name="Scene">
   <Parameter name="Name" type="string" value="hydrostatic_tank_3d"/>
   <ParameterList name="Domain">
