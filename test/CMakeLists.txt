@@ -123,16 +123,15 @@ add_test(NAME verify:tank3d-periodic
   COMMAND sh -c "$<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/tank3d_periodic.xml --output ${dir} --threads 1 --set 'Time Stepping/Settling Time=1.0' --set 'Time Stepping/End Time=0.5' > ${dir}.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/compare.py ${dir} --plot ${dir}.png")
 set_tests_properties(verify:tank3d-periodic PROPERTIES LABELS verification TIMEOUT 900)
 # compare.py's flatness on a staggered 3D lattice: the initial body-centred tetragonal layers of the
-# periodic tank are flat, but the part column of 2 dx at the far side (0.28-0.30 m) holds no particle of
+# periodic tank (tank3d_periodic.xml in a 0.3 m box, 0.3 m deep) are flat, but the part column of 2 dx at the far side (0.28-0.30 m) holds no particle of
 # the top layer, and counted its top (the layer below) as the surface: std 0.116 dx, a false FAIL. One
 # step (gravity still ramping, so the pressure check fails: exit status 1), then the flatness must pass.
 set(dir ${CMAKE_CURRENT_BINARY_DIR}/verify-tank3d-flatness)
 add_test(NAME verify:tank3d-staggered-flatness
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh sh -c "\"$0\" \"$@\" > ${dir}.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/compare.py ${dir}"
-          $<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/tank3d.xml --output ${dir} --threads 1
-          --set "Geometry/Lattice=Body Centred Tetragonal" --set "Kernel/Smoothing Length Factor=2.0"
-          --set "Geometry/Blocks/Tank/Layers=4" --set "Domain/Periodic=x y" --set "Domain/Lower Corner={0.0, 0.0, -0.1}"
-          --set "Domain/Upper Corner={0.3, 0.3, 0.4}" --set "Geometry/Blocks/Tank/Walled Faces=bottom"
+          $<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/tank3d_periodic.xml --output ${dir} --threads 1
+          --set "Domain/Upper Corner={0.3, 0.3, 0.4}" --set "Geometry/Blocks/Water/Upper Corner={0.3, 0.3, 0.3}"
+          --set "Geometry/Blocks/Tank/Upper Corner={0.3, 0.3, 0.3}"
           --set "Time Stepping/Settling Time=0" --set "Time Stepping/Maximum Steps=1")
 set_tests_properties(verify:tank3d-staggered-flatness PROPERTIES LABELS verification
   PASS_REGULAR_EXPRESSION "PASS  free-surface std / dx: [0-9.e+-]+ \\(target < 0.1\\).*exit status 1")

@@ -49,9 +49,9 @@ def lattice_spacings(out_dir, dx):
     lo = vc.read_param(out_dir, "Lower Corner", within="Water")
     hi = vc.read_param(out_dir, "Upper Corner", within="Water")
     W, H = hi[0] - lo[0], hi[1] - lo[1]
-    a0 = dx * (4.0 / 3.0) ** 0.25
+    a0, c0 = ideal_spacings(dx, True)
     a = W / (max(1.0, np.round(W / a0 - 0.5)) + 0.5)
-    c = H / max(1.0, np.round(H / (dx * dx / a0)))
+    c = H / max(1.0, np.round(H / c0))
     return a, c
 
 
@@ -92,6 +92,15 @@ def report(name, K):
           f"({growth}); mode on rows 0-5: {mode}")
 
 
+def ideal_spacings(dx, hexagonal):
+    """Column and row spacing (a, c) of the unfitted 2D lattice: dx, dx (Square) or the hexagonal
+    one, a = dx (4/3)^(1/4), c = dx^2 / a (a c = dx^2; core/Lattice.cpp)."""
+    if not hexagonal:
+        return dx, dx
+    a0 = dx * (4.0 / 3.0) ** 0.25
+    return a0, dx * dx / a0
+
+
 def ideal(kernel, a, c, h, hexagonal, n_rows):
     """Lowest eigenvalue on the ideal lattice under hydrostatic pressure (1 m of water, dx = 0.02)."""
     k = np.arange(int(np.ceil(2 * h / c)) + n_rows + 4)
@@ -102,12 +111,11 @@ def ideal(kernel, a, c, h, hexagonal, n_rows):
 
 def scan(n_rows):
     dx = 0.02
-    a0 = dx * (4.0 / 3.0) ** 0.25
     print("lowest sliding eigenvalue [1/s^2] of the top rows on the ideal lattice (negative: they slide)")
     print("h/dx    " + "  ".join(f"{k[-2:]} {l:9s}" for k in ("Wendland C2", "Wendland C4")
                              for l in ("square", "hexagonal")))
     for hf in (1.3, 1.5, 1.75, 2.0, 2.25, 2.5, 3.0):
-        vals = [ideal(k, *(dx, dx) if l == "square" else (a0, dx * dx / a0), hf * dx, l == "hexagonal", n_rows)
+        vals = [ideal(k, *ideal_spacings(dx, l == "hexagonal"), hf * dx, l == "hexagonal", n_rows)
                 for k in ("Wendland C2", "Wendland C4") for l in ("square", "hexagonal")]
         print(f"{hf:5.2f}  " + "  ".join(f"{v:+12.3f}" for v in vals))
 
@@ -278,9 +286,8 @@ def ideal_for_run(out_dir, rows):
     lattice = vc.read_param(out_dir, "Lattice", within="Geometry", default="Square")
     dim = vc.read_param(out_dir, "Dimension", within="Domain")
     if dim == 2 and lattice in ("Square", "Hexagonal"):
-        a0 = dx * (4.0 / 3.0) ** 0.25
-        a, c = (dx, dx) if lattice == "Square" else (a0, dx * dx / a0)
-        value = ideal(kernel, a, c, h, lattice == "Hexagonal", rows)
+        hexagonal = lattice == "Hexagonal"
+        value = ideal(kernel, *ideal_spacings(dx, hexagonal), h, hexagonal, rows)
     elif dim == 3:
         ratio = run_axial_ratio(out_dir)
         if ratio is None:
