@@ -196,6 +196,7 @@ struct PressureSolver::Impl {
   std::uint64_t graphId = 0;  // the PressureSystem graph of the last solve
   RCP<Ifpack2Prec> ifpack2;
   RCP<MueLuPrec> muelu;  // its hierarchy is set up anew on each new matrix (the parameters read once)
+  bool mueluRepartitions = false;  // then a new hierarchy at every set-up (preconditioner())
   // Preconditioner Reuse: the last one set up and the matrix it was set up on.
   RCP<OP> lastPrec;
   RCP<Matrix> precMatrix;
@@ -277,7 +278,11 @@ struct PressureSolver::Impl {
       return ifpack2;
     }
     if (package == "MueLu") {
-      if (muelu.is_null()) {
+      // A hierarchy that repartitions is made anew at every set-up, from the rows' current positions.
+      // Set up again on a kept one (ReuseTpetraPreconditioner), MueLu 13.2 deadlocked on 2 ranks
+      // (ar15.xml at D/40, step 96, every time: one rank had left the set-up while the other waited in
+      // a broadcast of a repartitioned level's map), and Zoltan2 kept the positions of the first.
+      if (muelu.is_null() || mueluRepartitions) {
         ParameterList copy = pp;
         if (!copy.isParameter("verbosity")) copy.set("verbosity", "none");  // MueLu prints a lot
         if (coordinates) {
@@ -294,6 +299,8 @@ struct PressureSolver::Impl {
             throw std::logic_error("PressureSolver: MueLu repartitioning on several ranks needs setCoordinates()");
           copy.set("repartition: enable", false);
         }
+        mueluRepartitions = comm->getSize() > 1 && copy.isType<bool>("repartition: enable") &&
+                            copy.get<bool>("repartition: enable");
         RCP<OP> Aop = A;
         muelu = MueLu::CreateTpetraPreconditioner<SC, LO, GO, NO>(Aop, copy);
       } else {

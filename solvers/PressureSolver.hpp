@@ -71,7 +71,7 @@ class PressureSolver {
 
   // The owned rows' positions (dim per row, row-major; kept by the caller until the next solve) for
   // MueLu: its repartitioning of the coarse levels (Zoltan2 on coordinates) needs them. Read when a
-  // hierarchy is created, i.e. on new maps.
+  // hierarchy is created: on new maps, and at every set-up where MueLu repartitions.
   void setCoordinates(const double* x, int dim);
 
  private:

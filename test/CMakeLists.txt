@@ -376,6 +376,15 @@ plunge_rank_agreement(cylinder_entry-spin examples/cylinder_entry/spin200.xml 10
   --set "Geometry/Particle Spacing=0.00212")
 plunge_rank_agreement(floating_cylinder examples/floating_cylinder/scene.xml 100 --set "Time Stepping/Settling Time=0.05"
   --set "Pressure/Gradient Form=Corrected" --set "Pressure/Surface Gradient Form=Zero Ambient")
+# MueLu's set-up on a kept hierarchy that repartitions deadlocked on 2 ranks, every time at step 96 of
+# ar1.5 at D/40 (solvers/PressureSolver.cpp makes such a hierarchy anew at each set-up): the run must
+# finish its 110 steps (a hang ends at the timeout, 66 s of work on 2 idle cores).
+add_test(NAME mpi:muelu-repartitioned-setups
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh ${PLUNGE_MPIRUN} ${PLUNGE_MPIRUN_FLAGS} -np 2 $<TARGET_FILE:plunge>
+          run ${PROJECT_SOURCE_DIR}/examples/cylinder_entry/ar15.xml --threads 1 --output ${CMAKE_CURRENT_BINARY_DIR}/muelu-setups
+          --set "Time Stepping/Maximum Steps=110")
+set_tests_properties(mpi:muelu-repartitioned-setups PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 400
+  PASS_REGULAR_EXPRESSION "run finished: 110 steps.*exit status 0")
 # On several ranks a run reports once (rank 0): a scene error, and the progress lines (one per step
 # with Progress Interval 0, and one at the start).
 add_test(NAME mpi:errors-reported-once
