@@ -3,7 +3,7 @@
 
     study.py STUDY.xml [--output DIR] [--jobs N] [--set PATH=VALUE]... [--only NAME,...] [--ranks N]
                        [--threads N] [--force] [--retry-failed] [--analyse-only] [--list] [--plunge BINARY]
-                       [--keep ARCHIVE]
+                       [--keep ARCHIVE] [--stall-minutes M]
 
 The study file (NAME.study.xml) is a Teuchos XML ParameterList (examples/cylinder_entry/paper.study.xml):
     Output             folder of the study (relative to the current directory; --output wins)
@@ -22,7 +22,8 @@ the same command (kept in cases/NAME/study_case.json: a case is known by its com
 editing a scene file run it again with --force --only NAME; --retry-failed runs the failed ones
 again); an interrupted one continues from its last checkpoint (every case writes one every
 200 steps). A case that fails is reported in the summary with its message while the
-others go on. Progress: one line per running case every 20 s (simulated time, %, ETA). --keep
+others go on; so is one that prints nothing for --stall-minutes (default 30: a hung run, e.g. a
+deadlock between MPI ranks), which the driver then stops. Progress: one line per running case every 20 s (simulated time, %, ETA). --keep
 ARCHIVE keeps each case that finishes ok in ARCHIVE at once (scripts/keep_histories.py: its histories,
 gzipped, and its summary row), for studies longer than the life of their run folders.
 
@@ -153,6 +154,7 @@ class Case:
         self.status, self.error, self.wall_s, self.progress = "pending", "", float("nan"), ""
         self.fallback_steps = 0  # steps whose PPE the Linear Solver's Fallback solved (On Failure = Fallback)
         self.proc = None
+        self.stalled = ""  # why the driver stopped it (stop_stalled)
 
     def finished(self):
         try:
@@ -179,7 +181,7 @@ class Case:
             json.dump({"cmd": self.cmd}, f)
         env = dict(os.environ, OMP_NUM_THREADS=str(threads))
         self.logfile = open(self.log, "a" if resumed else "w")
-        self.t0 = time.time()
+        self.t0 = self.last_output = time.time()
         # Its own session: a Ctrl-C reaches the driver only, which hands each case one SIGINT (a second
         # would kill plunge before its checkpoint).
         self.proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
@@ -198,11 +200,28 @@ class Case:
     def _read(self):
         self.tail = []
         for line in self.proc.stdout:
+            self.last_output = time.time()
             self.logfile.write(line)
             self.logfile.flush()
             if line.startswith("t = "):
                 self.progress = line.strip()
             self.tail = (self.tail + [line.rstrip()])[-20:]
+
+    def stop_stalled(self, stall_s):
+        """Stops a case silent for stall_s: SIGTERM to its process group (mpirun and its ranks: a
+        deadlocked rank never reaches the check of plunge's SIGINT), SIGKILL 10 s later."""
+        self.stalled = (f"stalled: no output for {stall_s / 60:.3g} min after "
+                        f"'{self.progress or 'the start'}', stopped by the study driver")
+        for sig, wait in ((signal.SIGTERM, 10), (signal.SIGKILL, None)):
+            try:
+                os.killpg(self.proc.pid, sig)
+            except ProcessLookupError:
+                return
+            try:
+                self.proc.wait(timeout=wait)
+                return
+            except subprocess.TimeoutExpired:
+                pass
 
     def poll(self):
         if self.proc is None or self.proc.poll() is None:
@@ -215,7 +234,7 @@ class Case:
         self.status = "ok" if ok else "failed"
         self.fallback_steps = vc.parse_run_log("\n".join(self.tail))["fallback_steps"]
         if not ok:
-            self.error = failure_message(self.tail, rc)
+            self.error = self.stalled or failure_message(self.tail, rc)
         with open(self.marker, "w") as f:
             json.dump({"cmd": self.cmd, "status": self.status, "error": self.error, "wall_s": self.wall_s,
                        "fallback_steps": self.fallback_steps}, f)
@@ -242,7 +261,7 @@ def summary_row(c):
     return {k: (f"{v:.6g}" if isinstance(v, float) else str(v)) for k, v in row.items()}, analysed
 
 
-def run_cases(cases, jobs, cores, threads_per_case=0, ranks=1, on_finished=None):
+def run_cases(cases, jobs, cores, threads_per_case=0, ranks=1, on_finished=None, stall_s=1800.0):
     pending = [c for c in cases if c.status == "pending"]
     running = []
     last = 0.0
@@ -256,6 +275,8 @@ def run_cases(cases, jobs, cores, threads_per_case=0, ranks=1, on_finished=None)
                   f"{' '.join(c.cmd[2:])}", flush=True)
             running.append(c)
         for c in list(running):
+            if time.time() - c.last_output > stall_s:
+                c.stop_stalled(stall_s)
             if c.poll():
                 running.remove(c)
                 print(f"[study] {c.name}: {c.status} in {c.wall_s:.0f} s{': ' + c.error if c.error else ''}", flush=True)
@@ -353,7 +374,11 @@ def main():
     ap.add_argument("--plunge", default=os.path.join(vc.ROOT, "build", "plunge"))
     ap.add_argument("--keep", help="archive folder: each case that finishes ok is kept there at once "
                     "(scripts/keep_histories.py: its histories, gzipped, and its summary row)")
+    ap.add_argument("--stall-minutes", type=float, default=30.0,
+                    help="stop a case that prints nothing for this long and report it failed (default 30)")
     a = ap.parse_args()
+    if not a.stall_minutes > 0:
+        raise StudyError(f"--stall-minutes {a.stall_minutes}: must be positive")
     if a.ranks < 1:
         raise StudyError(f"--ranks {a.ranks}: at least 1")
     out, common, specs, groups = read_study(a.study)
@@ -407,7 +432,8 @@ def main():
         signal.signal(signal.SIGINT, interrupt)  # also when started in the background (SIGINT ignored)
         signal.signal(signal.SIGTERM, interrupt)
         try:
-            run_cases(cases, jobs, cores, a.threads, a.ranks, keep_finished if a.keep else None)
+            run_cases(cases, jobs, cores, a.threads, a.ranks, keep_finished if a.keep else None,
+                      60.0 * a.stall_minutes)
         except KeyboardInterrupt:
             # Each running case finishes its step, writes its checkpoint and stops.
             for c in cases:
