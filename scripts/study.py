@@ -17,15 +17,16 @@ Every case runs `plunge run SCENE --output DIR/cases/NAME --set ...` with OMP_NU
 that the jobs share the machine's cores (the pressure solve is serial: N one-thread cases at once
 use N cores best). --ranks N runs each case on N MPI ranks (mpirun; the pressure solve then uses N
 cores too: fewer, larger cases at once, each sooner done); a case's results do not depend on its
-ranks (to the solver's tolerance), so the ranks are not part of its command. A case that finished (ok or failed) is skipped when the study runs again with
-the same command (kept in cases/NAME/study_case.json: a case is known by its command, so after
-editing a scene file run it again with --force --only NAME; --retry-failed runs the failed ones
-again); an interrupted one continues from its last checkpoint (every case writes one every
-200 steps). A case that fails is reported in the summary with its message while the
-others go on; so is one that prints nothing for --stall-minutes (default 30: a hung run, e.g. a
-deadlock between MPI ranks), which the driver then stops. Progress: one line per running case every 20 s (simulated time, %, ETA). --keep
-ARCHIVE keeps each case that finishes ok in ARCHIVE at once (scripts/keep_histories.py: its histories,
-gzipped, and its summary row), for studies longer than the life of their run folders.
+ranks (to the solver's tolerance), so the ranks are not part of its command. A case that finished
+(ok or failed) is skipped when the study runs again with the same command (kept in
+cases/NAME/study_case.json: a case is known by its command, so after editing a scene file run it
+again with --force --only NAME; --retry-failed runs the failed ones again); an interrupted one
+continues from its last checkpoint (every case writes one every 200 steps). A case that fails is
+reported in the summary with its message while the others go on; so is one that prints nothing for
+--stall-minutes (default 30: a hung run, e.g. a deadlock between MPI ranks), which the driver then
+stops. Progress: one line per running case every 20 s (simulated time, %, ETA). --keep ARCHIVE keeps
+each case that finishes ok in ARCHIVE at once (scripts/keep_histories.py: its histories, gzipped,
+and its summary row), for studies longer than the life of their run folders.
 
 Writes into DIR: summary.csv (one row per case, scripts/water_entry.py's measurements: peak probe
 pressure and its time, the probe pressure at 1 and 5 ms, penetration and velocity at fixed times, seal time/depth/type, energy

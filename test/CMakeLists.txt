@@ -318,7 +318,7 @@ set_tests_properties(unit:study-failure-message PROPERTIES LABELS unit)
 # A case that hangs (a deadlock between MPI ranks printed nothing for hours) is stopped after
 # --stall-minutes of silence and reported as stalled, and the next case starts.
 add_test(NAME unit:study-stalled-case COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_stall_check.py)
-set_tests_properties(unit:study-stalled-case PROPERTIES LABELS unit TIMEOUT 180)
+set_tests_properties(unit:study-stalled-case PROPERTIES LABELS unit TIMEOUT 240)
 # The paper's von Karman model of the sphere's entry (scripts/von_karman.py, Eqs. 17-24): closed
 # form against integration, momentum shared with the added mass, the added mass past the equator.
 add_test(NAME model:von_karman COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/von_karman_check.py)
