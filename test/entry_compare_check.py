@@ -5,14 +5,19 @@
 - spin200 gets the circle's histories, spin157 only its summary row, with the peak pressure
   scaled by 0.9 (spin157) and 0.8 (spin200);
 - the statements that read only the summary rows are decided, not SKIPPED, from the rows: spin
-  lowers the impact pressure AGREEs (the scaled peaks); more spin a slower penetration and the
-  widest cavity later DISAGREE (equal numbers, strict orderings); the open cavity of the 30 ms run
-  is not a deep seal;
-- the one that reads the histories (the fastest spin gives the fluid the least energy) is SKIPPED
-  and names spin157 as a row without histories; the shapes' statements name their missing cases.
+  lowers the impact pressure AGREEs (the scaled peaks); more spin a slower penetration DISAGREEs
+  (equal numbers, a strict ordering); the open cavity of the 30 ms run is not a deep seal;
+- those that read the histories (the fastest spin gives the fluid the least energy, the widest
+  cavity later with spin) are SKIPPED and name spin157 as a row without histories; the shapes'
+  statements name their missing cases.
+Then spin157 gets the circle's histories too, and the widest cavity's statement is decided by its
+1 % bands: UNRESOLVED on the same histories; AGREE once the circle's open cavity is made to peak
+early (times a decay after 15 ms), and DISAGREE once spin200's is instead.
 Usage: entry_compare_check.py KEPT_ARCHIVE WORK_DIR. Exit status 0 when all hold.
 """
 import csv
+import gzip
+import math
 import os
 import shutil
 import subprocess
@@ -20,6 +25,29 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 COMPARE = os.path.join(HERE, "..", "examples", "cylinder_entry", "compare.py")
+WIDEST = "With spin the widest cavity (fluid-KE minimum) comes later (figure 12b)"
+
+
+def verdicts(work):
+    out = subprocess.run([sys.executable, COMPARE, work], capture_output=True, text=True)
+    print(out.stdout + out.stderr)
+    return out, {line.split(None, 1)[1].split(":")[0]: line.split()[0] for line in out.stdout.splitlines()
+                 if line.split(None, 1)[0] in ("AGREE", "DISAGREE", "UNRESOLVED", "SKIPPED")}
+
+
+def peak_early(case):
+    """The case's open cavity times exp(-(t - 15 ms) / 3 ms) after 15 ms: its largest comes early."""
+    path = os.path.join(case, "cavity.csv.gz")
+    with gzip.open(path, "rt", newline="") as f:
+        reader = csv.DictReader(f)
+        fields, rows = reader.fieldnames, list(reader)
+    for r in rows:
+        t = float(r["time"])
+        r["open_volume"] = repr(float(r["open_volume"]) * (math.exp(-(t - 0.015) / 0.003) if t > 0.015 else 1.0))
+    with gzip.open(path, "wt", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=fields)
+        w.writeheader()
+        w.writerows(rows)
 
 
 def main():
@@ -36,13 +64,11 @@ def main():
             w.writerow(dict(circle, case=name, peak_pressure=str(scale * float(circle["peak_pressure"]))))
     for name in ("circle", "spin200"):
         shutil.copytree(os.path.join(kept, "cases", "circle"), os.path.join(work, "cases", name))
-    out = subprocess.run([sys.executable, COMPARE, work], capture_output=True, text=True)
-    print(out.stdout + out.stderr)
-    verdict = {line[10:].split(":")[0]: line[:9].strip() for line in out.stdout.splitlines() if line[:9].strip()}
+    out, verdict = verdicts(work)
     expect = {
         "Spin lowers the impact pressure (figure 10)": "AGREE",
         "More spin, slower penetration (figure 11)": "DISAGREE",
-        "With spin the widest cavity (fluid-KE minimum) comes later (figure 12b)": "DISAGREE",
+        WIDEST: "SKIPPED",
         "The circle at Fr 4.6 seals deep, close to the cylinder (figure 1e)": "DISAGREE",
         "The fastest spin gives the fluid the least energy (figure 12)": "SKIPPED",
         "AR 0.5 loses its kinetic energy more slowly at the start of the entry (figure 3)": "SKIPPED",
@@ -59,6 +85,21 @@ def main():
     if not any("AR 0.5" in s and "cases missing: ar0.5, ar0.8, ar1.2, ar1.5" in s for s in lines):
         print("FAIL  the shapes' statement does not name its missing cases")
         ok = False
+    if not any("widest" in s and "histories missing (summary row only): spin157" in s for s in lines):
+        print("FAIL  the widest cavity's statement does not name spin157 as a row without histories")
+        ok = False
+    # The widest cavity by its bands.
+    shutil.copytree(os.path.join(kept, "cases", "circle"), os.path.join(work, "cases", "spin157"))
+    for step, early, expected in (("same histories", None, "UNRESOLVED"), ("circle early", "circle", "AGREE"),
+                                  ("spin200 early", "spin200", "DISAGREE")):
+        if early:
+            for name in ("circle", "spin157", "spin200"):  # all three from the kept circle again
+                shutil.rmtree(os.path.join(work, "cases", name))
+                shutil.copytree(os.path.join(kept, "cases", "circle"), os.path.join(work, "cases", name))
+            peak_early(os.path.join(work, "cases", early))
+        got = verdicts(work)[1].get(WIDEST)
+        print(f"{'ok  ' if got == expected else 'FAIL'}  widest cavity, {step}: {got} (expected {expected})")
+        ok = ok and got == expected
     print("entry compare check: " + ("PASS" if ok else "FAIL"))
     return 0 if ok else 1
 

@@ -4,9 +4,11 @@ paper.study.xml (scripts/study.py), each AGREE or DISAGREE with the numbers behi
 summary as a Markdown table:
     compare.py STUDY_DIR [--table results.md]
 A statement whose cases are missing or failed is SKIPPED; so is one that reads the histories
-(bodies.csv, diagnostics.csv) when a case has only its summary row (kept by
-scripts/keep_histories.py without the case's files). The others read only the summary rows. The exit status is 0 (disagreeing with the
-paper is a finding, not an error) unless no statement could be checked.
+(bodies.csv, diagnostics.csv, cavity.csv) when a case has only its summary row (kept by
+scripts/keep_histories.py without the case's files). The others read only the summary rows. A
+statement the measurement cannot decide is UNRESOLVED: the time of the widest cavity is known only
+to the band where the open cavity is within 1 % of its largest (WIDEST_BAND). The exit status is 0
+(disagreeing with the paper is a finding, not an error) unless no statement could be checked.
 """
 import argparse
 import csv
@@ -19,6 +21,11 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import water_entry  # noqa: E402
 
 SHAPES = ["ar0.5", "ar0.8", "circle", "ar1.2", "ar1.5"]
+# The widest cavity's time is the band where the open cavity is within this fraction of its largest,
+# between separation and seal: about twice the open area's sample-to-sample noise (0.3-0.7 % rms at
+# D/40). Its top is flat: the circle at D/40 is within 1 % of it over 80.7-83.3 ms, within 3 % over
+# 76.4-91.1 ms.
+WIDEST_BAND = 0.01
 
 
 def main():
@@ -45,8 +52,8 @@ def main():
                 [f"histories missing (summary row only): {', '.join(unkept)}"] if unkept else [])
             lines.append(("SKIPPED", text, "; ".join(why)))
             return
-        agree, numbers = test()
-        lines.append(("AGREE" if agree else "DISAGREE", text, numbers))
+        agree, numbers = test()  # agree: True, False, or None (the measurement cannot tell)
+        lines.append(({True: "AGREE", False: "DISAGREE", None: "UNRESOLVED"}[agree], text, numbers))
 
     def at(name, key, t, tkey="time"):
         h = runs[name][0]
@@ -92,12 +99,27 @@ def main():
     statement("The fastest spin gives the fluid the least energy (figure 12)", ["circle", "spin157", "spin200"],
               spin_transfer, histories=True)
 
+    def widest_band(name):
+        h, m = runs[name]
+        t, a, ph = h["cavity_time"], h["cavity_area"], m["phases"]
+        window = (t >= ph["separation"]) & (t <= (ph["seal"] if np.isfinite(ph["seal"]) else t[-1]))
+        if not window.any():
+            return float("nan"), float("nan")
+        near = t[window][a[window] >= (1.0 - WIDEST_BAND) * a[window].max()]
+        return near.min(), near.max()
+
     def spin_delay():
-        t = {c: float(rows[c]["t_widest"]) for c in ("circle", "spin157", "spin200")}
-        return t["spin157"] > t["circle"] and t["spin200"] > t["circle"], "largest cavity at: " + ", ".join(
-            f"{c} {v * 1e3:.1f} ms" for c, v in t.items())
+        # Later (earlier) only where a spin's band lies wholly after (before) the circle's.
+        band = {c: widest_band(c) for c in ("circle", "spin157", "spin200")}
+        circle = band["circle"]
+        later = all(band[s][0] > circle[1] for s in ("spin157", "spin200"))
+        earlier = any(band[s][1] < circle[0] for s in ("spin157", "spin200"))
+        return True if later else False if earlier else None, (
+            f"largest open cavity at (within {WIDEST_BAND * 100:g} % of it over): " + ", ".join(
+                f"{c} {runs[c][1]['phases']['widest'] * 1e3:.1f} ms ({lo * 1e3:.1f}-{hi * 1e3:.1f})"
+                for c, (lo, hi) in band.items()))
     statement("With spin the widest cavity (fluid-KE minimum) comes later (figure 12b)",
-              ["circle", "spin157", "spin200"], spin_delay)
+              ["circle", "spin157", "spin200"], spin_delay, histories=True)
 
     def deep():
         r = rows["circle"]
@@ -118,7 +140,7 @@ def main():
     statement("Denser cylinders pinch off later and farther from the body (figure 15)", densities, density_later)
 
     for verdict, text, numbers in lines:
-        print(f"{verdict:9s} {text}: {numbers}")
+        print(f"{verdict:10s} {text}: {numbers}")
     if a.table:
         cols = [("case", "case", ""), ("peak_pressure", "peak p [kPa]", 1e-3), ("t_peak", "at [ms]", 1e3),
                 ("penetration_20ms", "pen. 20 ms [D]", "D"), ("vy_20ms", "vy 20 ms [m/s]", 1),
