@@ -109,7 +109,8 @@ def main():
         return near.min(), near.max()
 
     def spin_delay():
-        # Later (earlier) only where a spin's band lies wholly after (before) the circle's.
+        # AGREE where both spins' bands lie wholly after the circle's, DISAGREE where one lies wholly
+        # before it; otherwise the bands overlap and the measurement cannot tell.
         band = {c: widest_band(c) for c in ("circle", "spin157", "spin200")}
         circle = band["circle"]
         later = all(band[s][0] > circle[1] for s in ("spin157", "spin200"))
