@@ -114,6 +114,12 @@ def at(t, times, values):
     return float(np.interp(t, times, values))
 
 
+def widest_window(times, separation, seal):
+    """Where the widest cavity is sought: from separation to the seal (to the end if it never seals).
+    Empty where the cavity never separated (separation NaN)."""
+    return (times >= separation) & (times <= (seal if np.isfinite(seal) else times[-1]))
+
+
 def seal_type(depth, body_top_depth, speed, g, D):
     if not np.isfinite(depth):
         return "open"
@@ -215,8 +221,7 @@ def analyse(out_dir):
     opened = (cav["open_volume"] > SEPARATION_FRACTION * area) & (cav["time"] > 0)
     phases["separation"] = float(cav["time"][np.argmax(opened)]) if opened.any() else float("nan")
     if np.isfinite(phases["separation"]):
-        end = ts if np.isfinite(ts) else cav["time"][-1]
-        window = (cav["time"] >= phases["separation"]) & (cav["time"] <= end)
+        window = widest_window(cav["time"], phases["separation"], ts)
         phases["widest"] = float(cav["time"][window][np.argmax(cav["open_volume"][window])])
     else:
         phases["widest"] = float("nan")

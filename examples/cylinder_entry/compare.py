@@ -102,7 +102,7 @@ def main():
     def widest_band(name):
         h, m = runs[name]
         t, a, ph = h["cavity_time"], h["cavity_area"], m["phases"]
-        window = (t >= ph["separation"]) & (t <= (ph["seal"] if np.isfinite(ph["seal"]) else t[-1]))
+        window = water_entry.widest_window(t, ph["separation"], ph["seal"])
         if not window.any():
             return float("nan"), float("nan")
         near = t[window][a[window] >= (1.0 - WIDEST_BAND) * a[window].max()]
