@@ -54,6 +54,7 @@ import keep_histories  # noqa: E402
 import water_entry  # noqa: E402
 
 CHECKPOINT_EVERY = 200
+STALL_MINUTES = 30.0  # --stall-minutes' default
 
 
 class StudyError(SystemExit):
@@ -262,7 +263,7 @@ def summary_row(c):
     return {k: (f"{v:.6g}" if isinstance(v, float) else str(v)) for k, v in row.items()}, analysed
 
 
-def run_cases(cases, jobs, cores, threads_per_case=0, ranks=1, on_finished=None, stall_s=1800.0):
+def run_cases(cases, jobs, cores, threads_per_case=0, ranks=1, on_finished=None, stall_s=60.0 * STALL_MINUTES):
     pending = [c for c in cases if c.status == "pending"]
     running = []
     last = 0.0
@@ -375,8 +376,8 @@ def main():
     ap.add_argument("--plunge", default=os.path.join(vc.ROOT, "build", "plunge"))
     ap.add_argument("--keep", help="archive folder: each case that finishes ok is kept there at once "
                     "(scripts/keep_histories.py: its histories, gzipped, and its summary row)")
-    ap.add_argument("--stall-minutes", type=float, default=30.0,
-                    help="stop a case that prints nothing for this long and report it failed (default 30)")
+    ap.add_argument("--stall-minutes", type=float, default=STALL_MINUTES,
+                    help=f"stop a case that prints nothing for this long and report it failed (default {STALL_MINUTES:g})")
     a = ap.parse_args()
     if not a.stall_minutes > 0:
         raise StudyError(f"--stall-minutes {a.stall_minutes}: must be positive")
