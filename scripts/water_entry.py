@@ -300,7 +300,7 @@ def strip(case_dir, m, path):
         ax.set_xlim((cx - 3 * D) / D, (cx + 3 * D) / D)
         ax.set_ylim(cy / D - 2, 3)
         ax.set_aspect("equal")
-        ax.set_title(f"{label}\nt = {d['time'] * 1e3:.0f} ms", fontsize=8)
+        ax.set_title(f"{label}\nt = {round(d['time'] * 1e3):d} ms", fontsize=8)  # round(): never '-0'
         ax.tick_params(labelsize=6)
     axs[0][0].set_ylabel(("y" if up == 1 else "z") + " / D")
     fig.tight_layout()

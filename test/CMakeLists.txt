@@ -302,8 +302,10 @@ add_test(NAME unit:keep-histories
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/keep_histories_check.py ${PLUNGE_ENTRY_STUDY} ${CMAKE_CURRENT_BINARY_DIR}/keep-histories)
 set_tests_properties(unit:keep-histories PROPERTIES LABELS unit FIXTURES_REQUIRED entry_study)
 # examples/cylinder_entry/compare.py decides the statements that read only the summary rows for a case
-# kept without its histories, and skips, naming it, those that read them; the widest cavity's
-# statement by the 1 % bands of the open cavity's largest: UNRESOLVED, AGREE and DISAGREE.
+# kept without its histories, and skips, naming it, those that read them; orders cases only beyond the
+# resolution's spread (equal penetrations UNRESOLVED, 2 % apart DISAGREE; the density statement's
+# three outcomes on made-up seals); the widest cavity's statement by the 1 % bands of the open
+# cavity's largest: UNRESOLVED, AGREE and DISAGREE.
 add_test(NAME unit:entry-compare-rows
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/entry_compare_check.py ${PLUNGE_ENTRY_STUDY}.kept ${CMAKE_CURRENT_BINARY_DIR}/entry-compare-rows)
 set_tests_properties(unit:entry-compare-rows PROPERTIES LABELS unit FIXTURES_REQUIRED entry_study)

@@ -5,8 +5,12 @@
 - spin200 gets the circle's histories, spin157 only its summary row, with the peak pressure
   scaled by 0.9 (spin157) and 0.8 (spin200);
 - the statements that read only the summary rows are decided, not SKIPPED, from the rows: spin
-  lowers the impact pressure AGREEs (the scaled peaks); more spin a slower penetration DISAGREEs
-  (equal numbers, a strict ordering); the open cavity of the 30 ms run is not a deep seal;
+  lowers the impact pressure AGREEs (the scaled peaks); more spin a slower penetration is
+  UNRESOLVED (equal numbers: within the resolution's spread), and DISAGREEs once spin200's
+  penetration is 2 % deeper than the circle's; the open cavity of the 30 ms run is not a deep seal;
+- the density statement from rows rho500, circle, rho2000, rho4000 with made-up seals: AGREE for
+  seal times 100, 104, 109, 113 ms at 0, 0.3, 1.3, 3.2 D above the body; UNRESOLVED with the
+  seal points all 0.3 D above it; DISAGREE with rho4000's seal at 103 ms;
 - those that read the histories (the fastest spin gives the fluid the least energy, the widest
   cavity later with spin) are SKIPPED and name spin157 as a row without histories; the shapes'
   statements name their missing cases.
@@ -26,6 +30,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 COMPARE = os.path.join(HERE, "..", "examples", "cylinder_entry", "compare.py")
 WIDEST = "With spin the widest cavity (fluid-KE minimum) comes later (figure 12b)"
+DENSITY = "Denser cylinders pinch off later and farther from the body (figure 15)"
 
 
 def verdicts(work):
@@ -57,17 +62,31 @@ def main():
     with open(os.path.join(kept, "summary.csv"), newline="") as f:
         reader = csv.DictReader(f)
         fields, circle = reader.fieldnames, next(r for r in reader if r["case"] == "circle")
-    with open(os.path.join(work, "summary.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=fields)
-        w.writeheader()
-        for name, scale in (("circle", 1.0), ("spin157", 0.9), ("spin200", 0.8)):
-            w.writerow(dict(circle, case=name, peak_pressure=str(scale * float(circle["peak_pressure"]))))
+    D = float(circle["D"])
+
+    def write_summary(spin200_penetration=1.0, seals=None):
+        """The circle's row as three spin cases and, with seals = {case: (seal time [s], seal point
+        above the body [D])}, as the density cases."""
+        with open(os.path.join(work, "summary.csv"), "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=fields)
+            w.writeheader()
+            for name, scale in (("circle", 1.0), ("spin157", 0.9), ("spin200", 0.8)):
+                pen = float(circle["penetration_20ms"]) * (spin200_penetration if name == "spin200" else 1.0)
+                row = dict(circle, case=name, peak_pressure=str(scale * float(circle["peak_pressure"])),
+                           penetration_20ms=repr(pen))
+                if seals and name == "circle":  # the 30 ms run has not sealed
+                    row.update(seal_time=repr(seals[name][0]), seal_to_body=repr(seals[name][1] * D))
+                w.writerow(row)
+            for name, (t, d) in (seals or {}).items():
+                if name != "circle":
+                    w.writerow(dict(circle, case=name, seal_time=repr(t), seal_to_body=repr(d * D)))
+    write_summary()
     for name in ("circle", "spin200"):
         shutil.copytree(os.path.join(kept, "cases", "circle"), os.path.join(work, "cases", name))
     out, verdict = verdicts(work)
     expect = {
         "Spin lowers the impact pressure (figure 10)": "AGREE",
-        "More spin, slower penetration (figure 11)": "DISAGREE",
+        "More spin, slower penetration (figure 11)": "UNRESOLVED",
         WIDEST: "SKIPPED",
         "The circle at Fr 4.6 seals deep, close to the cylinder (figure 1e)": "DISAGREE",
         "The fastest spin gives the fluid the least energy (figure 12)": "SKIPPED",
@@ -78,6 +97,21 @@ def main():
         if verdict.get(text) != v:
             print(f"FAIL  {text}: {verdict.get(text)} (expected {v})")
             ok = False
+    write_summary(spin200_penetration=1.02)
+    got = verdicts(work)[1].get("More spin, slower penetration (figure 11)")
+    print(f"{'ok  ' if got == 'DISAGREE' else 'FAIL'}  spin200 2 % deeper: {got} (expected DISAGREE)")
+    ok = ok and got == "DISAGREE"
+    # The density statement, seal times [s] and seal points above the body [D] made up.
+    later = {"rho500": (0.100, 0.0), "circle": (0.104, 0.3), "rho2000": (0.109, 1.3), "rho4000": (0.113, 3.2)}
+    for step, seals, expected in (
+            ("later and farther", later, "AGREE"),
+            ("the same seal point", {c: (t, 0.3) for c, (t, _) in later.items()}, "UNRESOLVED"),
+            ("rho4000 seals early", dict(later, rho4000=(0.103, 3.2)), "DISAGREE")):
+        write_summary(seals=seals)
+        got = verdicts(work)[1].get(DENSITY)
+        print(f"{'ok  ' if got == expected else 'FAIL'}  density, {step}: {got} (expected {expected})")
+        ok = ok and got == expected
+    write_summary()
     lines = out.stdout.splitlines()
     if not any("least energy" in s and "histories missing (summary row only): spin157" in s for s in lines):
         print("FAIL  the energy statement does not name spin157 as a row without histories")

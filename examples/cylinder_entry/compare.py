@@ -6,8 +6,9 @@ summary as a Markdown table:
 A statement whose cases are missing or failed is SKIPPED; so is one that reads the histories
 (bodies.csv, diagnostics.csv, cavity.csv) when a case has only its summary row (kept by
 scripts/keep_histories.py without the case's files). The others read only the summary rows. A
-statement the measurement cannot decide is UNRESOLVED: the time of the widest cavity is known only
-to the band where the open cavity is within 1 % of its largest (WIDEST_BAND). The exit status is 0
+statement the measurement cannot decide is UNRESOLVED: cases are ordered by a number only where they
+differ by more than the resolution's spread in it (RELATIVE_SPREAD), and the time of the widest cavity is
+known only to the band where the open cavity is within 1 % of its largest (WIDEST_BAND). The exit status is 0
 (disagreeing with the paper is a finding, not an error) unless no statement could be checked.
 """
 import argparse
@@ -26,6 +27,26 @@ SHAPES = ["ar0.5", "ar0.8", "circle", "ar1.2", "ar1.5"]
 # D/40). Its top is flat: the circle at D/40 is within 1 % of it over 80.7-83.3 ms, within 3 % over
 # 76.4-91.1 ms.
 WIDEST_BAND = 0.01
+# Two cases are ordered by a summary number only where they differ by more than what the resolution
+# leaves in it: the circle's spread (max - min) / mean over D/20, D/28 and D/40 on the hexagonal
+# lattice (README.md, the convergence table), none of them moving in one direction with dx.
+RELATIVE_SPREAD = {"peak_pressure": 0.026, "penetration_20ms": 0.007, "seal_time": 0.017}
+# The seal point moves along the closing neck above the body: 0.60, 0.82 and 0.07 D above it at the
+# three resolutions, so its spread is in D.
+SEAL_TO_BODY_SPREAD_D = 0.75
+
+
+def rising(values, relative=0.0, absolute=0.0):
+    """Whether the values rise along the list, as "in general" reads: True where none falls below the
+    one before by more than the spread between them and the last exceeds the first by more than it;
+    False where one falls by more; None (the measurement cannot tell) otherwise. The spread between a
+    and b: absolute + relative * (|a| + |b|) / 2."""
+    def apart(a, b):
+        return absolute + relative * 0.5 * (abs(a) + abs(b))
+    v = [float(x) for x in values]
+    if any(b < a - apart(a, b) for a, b in zip(v[:-1], v[1:])):
+        return False
+    return True if v[-1] > v[0] + apart(v[0], v[-1]) else None
 
 
 def main():
@@ -80,17 +101,19 @@ def main():
             f"{np.ptp(at7) / np.mean(at7):.2f} ({', '.join(f'{c} {p / 1e3:.2f}' for c, p in zip(SHAPES, at7))} kPa)")
     statement("The bottom pressures of all shapes merge near 7 ms (figure 4)", SHAPES, merge, histories=True)
 
+    spins = ["spin200", "spin157", "circle"]  # the fastest spin first: the numbers below rise along it
+
     def spin_lowers():
-        peaks = {c: float(rows[c]["peak_pressure"]) for c in ("circle", "spin157", "spin200")}
-        return peaks["spin200"] < peaks["spin157"] < peaks["circle"], "peak bottom pressure: " + ", ".join(
-            f"{c} {p / 1e3:.1f} kPa" for c, p in peaks.items())
-    statement("Spin lowers the impact pressure (figure 10)", ["circle", "spin157", "spin200"], spin_lowers)
+        peaks = {c: float(rows[c]["peak_pressure"]) for c in spins}
+        return rising(peaks.values(), RELATIVE_SPREAD["peak_pressure"]), "peak bottom pressure: " + ", ".join(
+            f"{c} {p / 1e3:.1f} kPa" for c, p in reversed(peaks.items())) + f" (spread {RELATIVE_SPREAD['peak_pressure']:.1%})"
+    statement("Spin lowers the impact pressure (figure 10)", spins, spin_lowers)
 
     def spin_slower():
-        pen = {c: float(rows[c]["penetration_20ms"]) / float(rows[c]["D"]) for c in ("circle", "spin157", "spin200")}
-        return pen["spin200"] < pen["spin157"] < pen["circle"], "penetration / D at 20 ms: " + ", ".join(
-            f"{c} {v:.3f}" for c, v in pen.items())
-    statement("More spin, slower penetration (figure 11)", ["circle", "spin157", "spin200"], spin_slower)
+        pen = {c: float(rows[c]["penetration_20ms"]) / float(rows[c]["D"]) for c in spins}
+        return rising(pen.values(), RELATIVE_SPREAD["penetration_20ms"]), "penetration / D at 20 ms: " + ", ".join(
+            f"{c} {v:.3f}" for c, v in reversed(pen.items())) + f" (spread {RELATIVE_SPREAD['penetration_20ms']:.1%})"
+    statement("More spin, slower penetration (figure 11)", spins, spin_slower)
 
     def spin_transfer():
         e = {c: at(c, "transferred", 0.04, "fluid_time") / runs[c][1]["ke0"] for c in ("circle", "spin157", "spin200")}
@@ -133,26 +156,35 @@ def main():
     densities = ["rho500", "circle", "rho2000", "rho4000"]
 
     def density_later():
+        # Both must rise with the density (rising()): DISAGREE where either falls, UNRESOLVED where
+        # either cannot be told (or a case has not sealed).
         t = [float(rows[c]["seal_time"]) for c in densities]
-        d = [float(rows[c]["seal_to_body"]) for c in densities]
-        ok = all(np.isfinite(t)) and all(np.diff(t) > 0) and all(np.diff(d) > 0)
-        return ok, "seal time, distance to the body / D: " + ", ".join(
-            f"{c} {ti * 1e3:.1f} ms {di / float(rows[c]['D']):.2f}" for c, ti, di in zip(densities, t, d))
+        d = [float(rows[c]["seal_to_body"]) / float(rows[c]["D"]) for c in densities]
+        numbers = "seal time, seal point above the body / D: " + ", ".join(
+            f"{c} {ti * 1e3:.1f} ms {di:.2f}" for c, ti, di in zip(densities, t, d)) + (
+            f" (spreads {RELATIVE_SPREAD['seal_time']:.1%} and {SEAL_TO_BODY_SPREAD_D:g} D)")
+        if not (np.all(np.isfinite(t)) and np.all(np.isfinite(d))):
+            return None, numbers
+        later, farther = rising(t, RELATIVE_SPREAD["seal_time"]), rising(d, absolute=SEAL_TO_BODY_SPREAD_D)
+        return (False if False in (later, farther) else True if later and farther else None), numbers
     statement("Denser cylinders pinch off later and farther from the body (figure 15)", densities, density_later)
 
     for verdict, text, numbers in lines:
         print(f"{verdict:10s} {text}: {numbers}")
     if a.table:
-        cols = [("case", "case", ""), ("peak_pressure", "peak p [kPa]", 1e-3), ("t_peak", "at [ms]", 1e3),
-                ("penetration_20ms", "pen. 20 ms [D]", "D"), ("vy_20ms", "vy 20 ms [m/s]", 1),
-                ("seal_time", "seal [ms]", 1e3), ("seal_depth", "seal depth [D]", "D"), ("seal_type", "type", ""),
-                ("transferred_at_seal", "to fluid at seal / KE0", "KE0"), ("t_end", "end [ms]", 1e3),
-                ("run_time_s", "run [s]", 1)]
+        # (summary column, heading, scale: a factor, "D" or "KE0" for the row's own scales, "" for text; format)
+        cols = [("case", "case", "", ""), ("peak_pressure", "peak p [kPa]", 1e-3, ".1f"), ("t_peak", "at [ms]", 1e3, ".2f"),
+                ("p_1ms", "p 1 ms [kPa]", 1e-3, ".2f"), ("p_5ms", "p 5 ms [kPa]", 1e-3, ".2f"),
+                ("penetration_20ms", "pen. 20 ms [D]", "D", ".3f"), ("penetration_40ms", "pen. 40 ms [D]", "D", ".3f"),
+                ("vy_20ms", "vy 20 ms [m/s]", 1, ".3f"), ("seal_time", "seal [ms]", 1e3, ".1f"),
+                ("seal_depth", "seal depth [D]", "D", ".2f"), ("seal_type", "type", "", ""),
+                ("transferred_at_seal", "to fluid at seal / KE0", "KE0", ".2f"), ("t_end", "end [ms]", 1e3, ".0f"),
+                ("run_time_s", "run [s]", 1, ",.0f")]
         with open(a.table, "w") as f:
             f.write("| " + " | ".join(c[1] for c in cols) + " |\n|" + "---|" * len(cols) + "\n")
             for name, r in rows.items():
                 cells = []
-                for key, _, scale in cols:
+                for key, _, scale, fmt in cols:
                     v = r.get(key, "")
                     if scale in ("", None) or v in ("", "nan"):
                         cells.append(v if r["status"] == "ok" or key == "case" else (r["status"] if key == "peak_pressure" else ""))
@@ -164,7 +196,7 @@ def main():
                         x /= float(r["ke0"])
                     else:
                         x *= scale
-                    cells.append(f"{x:.3g}")
+                    cells.append(format(x, fmt).replace(",", " "))
                 f.write("| " + " | ".join(cells) + " |\n")
             f.write("\n| verdict | the paper says | measured |\n|---|---|---|\n")
             for verdict, text, numbers in lines:
