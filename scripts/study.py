@@ -30,7 +30,8 @@ and its summary row), for studies longer than the life of their run folders.
 
 Writes into DIR: summary.csv (one row per case, scripts/water_entry.py's measurements: peak probe
 pressure and its time, the probe pressure at 1 and 5 ms, penetration and velocity at fixed times, seal time/depth/type, energy
-transferred at the seal, run time), figures/QUANTITY.png (one curve per case), figures/energy_NAME.png
+transferred at the seal; run_time_s, the wall time of the case's last run, and step_time_s, its steps'
+own times summed over every step, also those run before a resume), figures/QUANTITY.png (one curve per case), figures/energy_NAME.png
 (energies with the entry's phases marked) and figures/strip_NAME.png (particles at the phases).
 """
 import argparse
@@ -351,7 +352,7 @@ def comparison_plots(results, fig_dir, groups):
 
 
 SUMMARY_COLUMNS = [
-    "case", "status", "error", "run_time_s", "fallback_steps", "D", "dx", "peak_pressure", "t_peak", "p_1ms", "p_5ms",
+    "case", "status", "error", "run_time_s", "step_time_s", "fallback_steps", "D", "dx", "peak_pressure", "t_peak", "p_1ms", "p_5ms",
     "penetration_5ms", "penetration_10ms", "penetration_20ms", "penetration_40ms",
     "vy_5ms", "vy_10ms", "vy_20ms", "vy_40ms", "seal_time", "seal_depth", "seal_x", "seal_type",
     "seal_to_body", "vy_at_seal", "body_top_depth_at_seal", "transferred_at_seal", "body_ke_at_seal", "ke0",

@@ -180,6 +180,9 @@ def analyse(out_dir):
         m[f"penetration_{tf * 1e3:g}ms"] = at(tf, t, h["penetration"])
         m[f"vy_{tf * 1e3:g}ms"] = at(tf, t, h["vy"])
     m["t_end"] = float(t[-1])
+    # The steps' own times (diagnostics.csv's t_* columns, rank 0's on several ranks), summed over
+    # every step: the run's cost across resumes from checkpoints, which one process's wall time is not.
+    m["step_time_s"] = float(sum(np.sum(v) for k, v in diag.items() if k.startswith("t_")))
 
     # Seal: the body detached from the atmosphere with an air bubble on it.
     area = s["measure"]

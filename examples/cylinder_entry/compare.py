@@ -96,9 +96,15 @@ def main():
         spread = np.array([np.ptp(v) / np.mean(v) for v in ([smooth_p(c, t) for c in SHAPES] for t in times)])
         i = int(np.argmin(spread))
         at7 = [smooth_p(c, 0.007) for c in SHAPES]
+
+        def force_spread(t):  # the fluid's vertical force on the body, averaged over 0.2 ms as the pressure
+            f = [water_entry.at(t, runs[c][0]["time"], water_entry.time_mean(runs[c][0]["drag"], runs[c][0]["time"],
+                                                                             2e-4)) for c in SHAPES]
+            return np.ptp(f) / np.mean(f)
         return 0.005 <= times[i] <= 0.009, (
             f"closest at {times[i] * 1e3:.2f} ms (spread (max - min) / mean {spread[i]:.2f}); at 7 ms the spread is "
-            f"{np.ptp(at7) / np.mean(at7):.2f} ({', '.join(f'{c} {p / 1e3:.2f}' for c, p in zip(SHAPES, at7))} kPa)")
+            f"{np.ptp(at7) / np.mean(at7):.2f} ({', '.join(f'{c} {p / 1e3:.2f}' for c, p in zip(SHAPES, at7))} kPa); "
+            f"the vertical forces' spread is {force_spread(0.001):.2f} at 1 ms and {force_spread(0.007):.2f} at 7 ms")
     statement("The bottom pressures of all shapes merge near 7 ms (figure 4)", SHAPES, merge, histories=True)
 
     spins = ["spin200", "spin157", "circle"]  # the fastest spin first: the numbers below rise along it
@@ -179,7 +185,7 @@ def main():
                 ("vy_20ms", "vy 20 ms [m/s]", 1, ".3f"), ("seal_time", "seal [ms]", 1e3, ".1f"),
                 ("seal_depth", "seal depth [D]", "D", ".2f"), ("seal_type", "type", "", ""),
                 ("transferred_at_seal", "to fluid at seal / KE0", "KE0", ".2f"), ("t_end", "end [ms]", 1e3, ".0f"),
-                ("run_time_s", "run [s]", 1, ",.0f")]
+                ("step_time_s", "steps' time [s]", 1, ",.0f")]
         with open(a.table, "w") as f:
             f.write("| " + " | ".join(c[1] for c in cols) + " |\n|" + "---|" * len(cols) + "\n")
             for name, r in rows.items():
