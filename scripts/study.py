@@ -21,7 +21,9 @@ ranks (to the solver's tolerance), so the ranks are not part of its command. A c
 (ok or failed) is skipped when the study runs again with the same command (kept in
 cases/NAME/study_case.json: a case is known by its command, so after editing a scene file run it
 again with --force --only NAME; --retry-failed runs the failed ones again); an interrupted one
-continues from its last checkpoint (every case writes one every 200 steps). A case that fails is
+continues from its last checkpoint (every case writes one every 200 steps, and one when the driver
+is interrupted: Ctrl-C or SIGINT/SIGTERM hands each running case, under mpirun each rank, a SIGINT,
+and plunge stops after its step with a checkpoint). A case that fails is
 reported in the summary with its message while the others go on; so is one that prints nothing for
 --stall-minutes (default 30: a hung run, e.g. a deadlock between MPI ranks), which the driver then
 stops. Progress: one line per running case every 20 s (simulated time, %, ETA). --keep ARCHIVE keeps
@@ -148,6 +150,21 @@ def failure_message(tail, rc):
     return " ".join(dict.fromkeys(p for p in (failed, reason) if p)) + f" (exit status {rc})"
 
 
+def session_members(sid):
+    """The pids of the processes in session SID (Linux /proc: field 6 of /proc/PID/stat)."""
+    pids = []
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                with open(f"/proc/{entry}/stat") as f:
+                    fields = f.read().rsplit(")", 1)[1].split()  # after "(comm)", which may hold spaces
+            except OSError:  # gone meanwhile
+                continue
+            if int(fields[3]) == sid:
+                pids.append(int(entry))
+    return pids
+
+
 class Case:
     def __init__(self, name, scene, sets, out, plunge):
         self.name, self.scene, self.sets = name, scene, sets
@@ -158,6 +175,7 @@ class Case:
         self.status, self.error, self.wall_s, self.progress = "pending", "", float("nan"), ""
         self.fallback_steps = 0  # steps whose PPE the Linear Solver's Fallback solved (On Failure = Fallback)
         self.proc = None
+        self.ranks = 1
         self.stalled = ""  # why the driver stopped it (stop_stalled)
 
     def finished(self):
@@ -174,6 +192,7 @@ class Case:
 
     def start(self, threads, ranks=1):
         os.makedirs(self.dir, exist_ok=True)
+        self.ranks = ranks
         cmd = list(self.cmd)
         if ranks > 1:
             cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "--bind-to", "none", "-np", str(ranks)] + cmd
@@ -210,6 +229,20 @@ class Case:
             if line.startswith("t = "):
                 self.progress = line.strip()
             self.tail = (self.tail + [line.rstrip()])[-20:]
+
+    def interrupt(self):
+        """Asks the case to stop after its step with a checkpoint: SIGINT to plunge, or under mpirun
+        to its ranks (the processes of mpirun's session but mpirun). mpirun ends a job on SIGINT with
+        SIGTERM and then SIGKILL 1 s later, which stops the ranks before their checkpoint is written;
+        the ranks agree on a signal one of them got (io/Run.cpp), so each stops after the same step."""
+        pids = [self.proc.pid]
+        if self.ranks > 1:
+            pids = [pid for pid in session_members(self.proc.pid) if pid != self.proc.pid] or pids
+        for pid in pids:
+            try:
+                os.kill(pid, signal.SIGINT)
+            except ProcessLookupError:
+                pass
 
     def stop_stalled(self, stall_s):
         """Stops a case silent for stall_s: SIGTERM to its process group (mpirun and its ranks: a
@@ -439,15 +472,18 @@ def main():
             run_cases(cases, jobs, cores, a.threads, a.ranks, keep_finished if a.keep else None,
                       60.0 * a.stall_minutes)
         except KeyboardInterrupt:
-            # Each running case finishes its step, writes its checkpoint and stops.
-            for c in cases:
-                if c.proc is not None:
-                    c.proc.send_signal(signal.SIGINT)
-            for c in cases:
-                if c.proc is not None:
-                    c.proc.wait()
-            print("[study] interrupted: the running cases wrote their checkpoints; run the same command again "
-                  "to continue", flush=True)
+            # Each running case finishes its step, writes its checkpoint and stops (exit status 130,
+            # io/Run.hpp); one that does not resumes from its last periodic checkpoint.
+            running = [c for c in cases if c.proc is not None and c.proc.poll() is None]
+            for c in running:
+                c.interrupt()
+            unclean = [f"{c.name} (exit status {rc})" for c, rc in ((c, c.proc.wait()) for c in running) if rc != 130]
+            if unclean:
+                print(f"[study] interrupted; not stopped at a checkpoint: {', '.join(unclean)}: they resume from "
+                      "their last periodic checkpoint; run the same command again to continue", flush=True)
+            else:
+                print("[study] interrupted: the running cases wrote their checkpoints; run the same command again "
+                      "to continue", flush=True)
             return 130
 
     results, rows = {}, []

@@ -322,6 +322,11 @@ set_tests_properties(unit:study-failure-message PROPERTIES LABELS unit)
 # --stall-minutes of silence and reported as stalled, and the next case starts.
 add_test(NAME unit:study-stalled-case COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_stall_check.py)
 set_tests_properties(unit:study-stalled-case PROPERTIES LABELS unit TIMEOUT 240)
+# scripts/study.py interrupted (SIGINT) hands the SIGINT to the running case itself, under mpirun to
+# its ranks (mpirun would take them down before their checkpoint): on 1 and on 2 ranks a stand-in
+# for plunge (test/data/plunge_checkpoints.sh) writes one file per rank and the driver exits 130.
+add_test(NAME unit:study-interrupt COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_interrupt_check.py)
+set_tests_properties(unit:study-interrupt PROPERTIES LABELS unit TIMEOUT 180)
 # The paper's von Karman model of the sphere's entry (scripts/von_karman.py, Eqs. 17-24): closed
 # form against integration, momentum shared with the added mass, the added mass past the equator.
 add_test(NAME model:von_karman COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/von_karman_check.py)
