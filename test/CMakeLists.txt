@@ -122,6 +122,13 @@ set(dir ${CMAKE_CURRENT_BINARY_DIR}/verify-tank3d-periodic)
 add_test(NAME verify:tank3d-periodic
   COMMAND sh -c "$<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/tank3d_periodic.xml --output ${dir} --threads 1 --set 'Time Stepping/Settling Time=1.0' --set 'Time Stepping/End Time=0.5' > ${dir}.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/compare.py ${dir} --plot ${dir}.png")
 set_tests_properties(verify:tank3d-periodic PROPERTIES LABELS verification TIMEOUT 900)
+# examples/hydrostatic_tank/layer_response.py (the layers' checkerboard stiffness from one-step
+# responses of plunge) against a run: the coupled mode it seeds in the settled 2D tank oscillates at its
+# predicted sqrt(k) within 15 % (measured 8 %), and its frozen-pressure part agrees with the direct sum.
+add_test(NAME verify:layer-response
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layer_response_check.py $<TARGET_FILE:plunge>
+          ${CMAKE_CURRENT_BINARY_DIR}/layer-response)
+set_tests_properties(verify:layer-response PROPERTIES LABELS verification TIMEOUT 300)
 # compare.py's flatness on a staggered 3D lattice: the initial body-centred tetragonal layers of the
 # periodic tank (tank3d_periodic.xml in a 0.3 m box, 0.3 m deep) are flat, but the part column of 2 dx at the far side (0.28-0.30 m) holds no particle of
 # the top layer, and counted its top (the layer below) as the surface: std 0.116 dx, a false FAIL. One
