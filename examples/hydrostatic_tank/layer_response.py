@@ -20,8 +20,9 @@ The layers together: K[m, L], layer m's answer to layer L's checkerboard, and it
 stiffness (the coupled mode; its eigenvector shares it among the layers). --seed OUT.h5 writes the
 checkpoint with that mode added (each layer's checkerboard times its share of the eigenvector, the
 largest --seed-amplitude [m]), to follow it in a run (test/layer_response_check.py).
+--split L prints layer L's frozen stiffness by the neighbours' layer, own and neighbours' pressure.
 Usage: layer_response.py SCENE.xml CHECKPOINT.h5 [--layers 8] [--eps 1e-5] [--set PATH=VALUE]...
-                         [--work DIR] [--plunge BUILD/plunge] [--seed OUT.h5 [--seed-amplitude 1e-5]]
+                         [--work DIR] [--plunge BUILD/plunge] [--split L]... [--seed OUT.h5 [--seed-amplitude 1e-5]]
 The checkpoint must come from SCENE.xml with the same --set overrides. Exit status 1 if a check
 fails (the direct frozen stiffness against k_total - k_PPE, or a run that took other than one step).
 """
@@ -84,10 +85,14 @@ class Gradient:
         self.shifts = shifts
 
     def az(self, x, p, idx):
+        return sum(own + other for own, other in self.az_by(x, p, idx, np.zeros(len(x), int)).values())
+
+    def az_by(self, x, p, idx, label):
+        """The same split by the neighbours' LABEL: {label: (the p_a terms, the p_b terms)}."""
         X = np.concatenate([x + s for s in self.shifts])
         n = len(x)
         tree = cKDTree(X)
-        out = np.zeros(len(idx))
+        out = {}
         for i, a in enumerate(idx):
             nb = np.array(tree.query_ball_point(x[a], 2 * self.h))
             r = x[a] - X[nb]
@@ -95,7 +100,11 @@ class Gradient:
             keep = d > 1e-12 * self.h
             nb, r, d = nb[keep], r[keep], d[keep]
             b = nb % n
-            out[i] = -np.sum(self.V[b] * (p[a] + p[b]) * self.dwdr(d) * r[:, self.up] / d) / RHO
+            g = -self.V[b] * self.dwdr(d) * r[:, self.up] / d / RHO
+            for key in np.unique(label[b]):
+                k = label[b] == key
+                own, other = out.setdefault(int(key), (np.zeros(len(idx)), np.zeros(len(idx))))
+                own[i], other[i] = np.sum(g[k]) * p[a], np.sum(g[k] * p[b][k])
         return out
 
 
@@ -156,6 +165,9 @@ def main():
     ap.add_argument("--set", action="append", default=[], help="the scene overrides of the checkpoint's run")
     ap.add_argument("--work", default="layer_response", help="folder of the one-step runs")
     ap.add_argument("--plunge", default=os.path.join(HERE, "..", "..", "build", "plunge"))
+    ap.add_argument("--split", type=int, action="append", default=[],
+                    help="layer L: its frozen stiffness split by the neighbours' layer (offset; walls: 'wall') "
+                         "and into the terms of its own pressure and of the neighbours'")
     ap.add_argument("--seed", help="write CHECKPOINT with the coupled mode of least stiffness added here")
     ap.add_argument("--seed-amplitude", type=float, default=1e-5, help="its largest displacement [m]")
     a = ap.parse_args()
@@ -213,6 +225,20 @@ def main():
             line += "        (gradient not symmetric)        "
         line += f"  {np.sqrt(-k_total):.2f}" if k_total < 0 else "  -"
         print(line, flush=True)
+    for L in a.split:
+        idx = np.where(layer == L)[0]
+        label = np.where(fluid, layer - L, 10 ** 6)  # solids: one label
+        xp = x0.copy()
+        xp[idx, up] += a.eps * sign[idx]
+        base, pert = grad.az_by(x0, pb, idx, label), grad.az_by(xp, pb, idx, label)
+        print(f"layer {L}, frozen stiffness by neighbour layer (offset from it) [1/s^2]: own pressure, the "
+              "neighbours', sum")
+        total = 0.0
+        for key in sorted(base):
+            own, other = (-np.mean((pert[key][j] - base[key][j]) * sign[idx]) / a.eps for j in (0, 1))
+            total += own + other
+            print(f"  {'wall' if key == 10 ** 6 else f'{key:+d}':>5s}  {own:+9.2f}  {other:+9.2f}  {own + other:+9.2f}")
+        print(f"  total {total:+.2f}")
     # The layers together: the checkerboard mode of lowest stiffness (K's eigenvalues are those of
     # the patterns' signs flipped per layer, so the columns' numbering does not matter).
     w, vecs = np.linalg.eig(K)
