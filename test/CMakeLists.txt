@@ -125,6 +125,7 @@ set_tests_properties(verify:tank3d-periodic PROPERTIES LABELS verification TIMEO
 # examples/hydrostatic_tank/layer_response.py (the layers' checkerboard stiffness from one-step
 # responses of plunge) against a run: the coupled mode it seeds in the settled 2D tank oscillates at its
 # predicted sqrt(k) within 15 % (measured 8 %), and its frozen-pressure part agrees with the direct sum.
+# (By hand, --tank3d: the soft mode of the 3D periodic tank grows at its predicted sqrt(-k), 15 min.)
 add_test(NAME verify:layer-response
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layer_response_check.py $<TARGET_FILE:plunge>
           ${CMAKE_CURRENT_BINARY_DIR}/layer-response)
