@@ -18,6 +18,8 @@ Usage: sliding_modes.py DIR [--rows 10]
                                    tetragonal lattices)
        sliding_modes.py --cross3d (3D: the force along the surface that a horizontal pressure curvature
                                    gives on each lattice's top layers)
+       sliding_modes.py --checker3d (3D: a deep layer's vertical checkerboard stiffness and the top
+                                   layers' slide on the cube-axes lattices, per kernel, h and c/a)
 """
 import argparse
 import os
@@ -197,6 +199,51 @@ def scan3d(n_layers, axial_ratio=1.8):
         print(f"{hf:5.2f}  " + "  ".join(f"{v:+12.3f}" for v in vals))
 
 
+def checker_deep3d(kernel, axial_ratio, h, dx=0.02, m=10):
+    """Vertical checkerboard stiffness of layer m (0 = the top) of the ideal cube-axes lattice at
+    axial ratio c/a under p = rho g (depth + dz/2), its columns up and down in turn, (-1)^i, the rest
+    in place, frozen pressure; per unit p / (rho dx^2), so that it is the lattice's and the kernel's,
+    not the depth's (examples/hydrostatic_tank/layer_response.py measures it in a run)."""
+    s, dz = staggered_steps(dx, axial_ratio)
+    norm = {"Wendland C2": (21.0 / 16.0) / (7.0 / 4.0), "Wendland C4": (495.0 / 256.0) / (9.0 / 4.0)}[kernel] / h
+    m_in = int(np.ceil(2 * h / s)) + 2
+    i, j = np.meshgrid(np.arange(-m_in, m_in + 1), np.arange(-m_in, m_in + 1), indexing="ij")
+    layers = m + int(np.ceil(2 * h / dz)) + 2
+    Y, P = -np.arange(layers) * dz, RHO * G * (np.arange(layers) + 0.5) * dz
+
+    def az(eps):
+        total = 0.0
+        for k in range(layers):
+            keep = (i + j + k - m) % 2 == 0
+            zb = Y[k] + (eps * (-1.0) ** i[keep] if k == m else 0.0)
+            rz = Y[m] + eps - zb
+            r = np.sqrt((i[keep] * s) ** 2 + (j[keep] * s) ** 2 + rz * rz)
+            r[r < 1e-9 * s] = np.inf
+            g = np.where(r < 2 * h, norm * dwdr(kernel, r, h) * rz / r, 0.0)
+            total += -(2.0 * s * s * dz / RHO) * np.sum((P[m] + P[k]) * g)
+        return total
+    eps = 1e-7
+    return -(az(eps) - az(-eps)) / (2 * eps) / (P[m] / (RHO * dx * dx))
+
+
+def checker3d(n_layers):
+    """Per kernel, h and axial ratio: the deep layers' checkerboard stiffness (checker_deep3d) and
+    the top layers' lowest sliding eigenvalue (ideal3d)."""
+    dx = 0.02
+    ratios = (1.2, np.sqrt(2.0), 1.6, 1.8, 2.0)
+    print("3D, the cube-axes lattices at c/a = " + ", ".join(f"{r:.3g}" for r in ratios) +
+          ": deep-layer vertical checkerboard stiffness / (p / (rho dx^2)) / top layers' lowest sliding "
+          "eigenvalue [1/s^2] (negative: soft)")
+    for kernel in ("Wendland C4", "Wendland C2"):
+        for hf in (1.5, 1.75, 2.0):
+            cells = []
+            for r in ratios:
+                s, dz = staggered_steps(dx, r)
+                slide = np.linalg.eigvals(ideal3d(kernel, "fcc", s, hf * dx, n_layers, dz)).real.min()
+                cells.append(f"{checker_deep3d(kernel, r, hf * dx, dx):+.4f} / {slide:+6.2f}")
+            print(f"{kernel[-2:]} h = {hf:4.2f} dx:  " + "  |  ".join(cells))
+
+
 def layer_points3d(lattice, dx, k, m=10):
     """Points of horizontal layer k (z = -k dz, k = 0 the top) of an ideal 3D lattice around the
     origin, and dz: "cp" the close-packed layers (triangle lattice of edge a = 2^(1/6) dx, stacked
@@ -307,6 +354,8 @@ def main():
     ap.add_argument("--rows", type=int, default=10, help="rows from the top in the matrix")
     ap.add_argument("--scan", action="store_true", help="ideal lattices only, no run directory")
     ap.add_argument("--scan3d", action="store_true", help="the same for the 3D lattices (cubic, face-centred cubic, body-centred tetragonal)")
+    ap.add_argument("--checker3d", action="store_true",
+                    help="3D: the deep layers' vertical checkerboard and the top layers' slide, per kernel, h, c/a")
     ap.add_argument("--cross3d", action="store_true",
                     help="3D: the force along the surface from a horizontal pressure curvature, per lattice")
     ap.add_argument("--ideal", action="store_true",
@@ -325,6 +374,8 @@ def main():
         return scan3d(args.rows)
     if args.cross3d:
         return cross3d()
+    if args.checker3d:
+        return checker3d(args.rows)
     if args.dir is None:
         ap.error("a run directory (or --scan) is needed")
     kernel, dx, h = run_kernel(args.dir)
