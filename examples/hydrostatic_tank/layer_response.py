@@ -21,6 +21,7 @@ stiffness (the coupled mode; its eigenvector shares it among the layers). --seed
 checkpoint with that mode added (each layer's checkerboard times its share of the eigenvector, the
 largest --seed-amplitude [m]), to follow it in a run (test/layer_response_check.py).
 --split L prints layer L's frozen stiffness by the neighbours' layer, own and neighbours' pressure.
+--motion slide moves whole layers along x instead (uniformly; the rows' slide of sliding_modes.py).
 Usage: layer_response.py SCENE.xml CHECKPOINT.h5 [--layers 8] [--eps 1e-5] [--set PATH=VALUE]...
                          [--work DIR] [--plunge BUILD/plunge] [--split L]... [--seed OUT.h5 [--seed-amplitude 1e-5]]
 The checkpoint must come from SCENE.xml with the same --set overrides. Exit status 1 if a check
@@ -77,11 +78,11 @@ def layers_and_pattern(x, fluid, dx, up):
 
 
 class Gradient:
-    """The symmetric gradient's vertical acceleration -(1/rho) sum_b V_b (p_a + p_b) dW_ab/dz of
-    chosen particles, with the scene's periodic images."""
+    """The symmetric gradient's acceleration along AXIS, -(1/rho) sum_b V_b (p_a + p_b) dW_ab/dx_axis,
+    of chosen particles, with the scene's periodic images."""
 
-    def __init__(self, V, dwdr_, h, shifts, up):
-        self.V, self.dwdr, self.h, self.up = V, dwdr_, h, up
+    def __init__(self, V, dwdr_, h, shifts, axis):
+        self.V, self.dwdr, self.h, self.axis = V, dwdr_, h, axis
         self.shifts = shifts
 
     def az(self, x, p, idx):
@@ -100,7 +101,7 @@ class Gradient:
             keep = d > 1e-12 * self.h
             nb, r, d = nb[keep], r[keep], d[keep]
             b = nb % n
-            g = -self.V[b] * self.dwdr(d) * r[:, self.up] / d / RHO
+            g = -self.V[b] * self.dwdr(d) * r[:, self.axis] / d / RHO
             for key in np.unique(label[b]):
                 k = label[b] == key
                 own, other = out.setdefault(int(key), (np.zeros(len(idx)), np.zeros(len(idx))))
@@ -127,12 +128,12 @@ def read_checkpoint(path):
     return data
 
 
-def displaced(src, dst, order, up, dz):
-    """Copy of checkpoint SRC with the vertical positions moved by dz (given in gid order)."""
+def displaced(src, dst, order, axis, dz):
+    """Copy of checkpoint SRC with the positions moved along AXIS by dz (given in gid order)."""
     shutil.copy(src, dst)
     with h5py.File(dst, "r+") as f:  # the datasets are in the checkpoint's own order
         x = f["particles/x"][...]
-        x[order, up] += dz
+        x[order, axis] += dz
         f["particles/x"][...] = x
 
 
@@ -161,16 +162,22 @@ def main():
     ap.add_argument("scene")
     ap.add_argument("checkpoint")
     ap.add_argument("--layers", type=int, default=8)
-    ap.add_argument("--eps", type=float, default=1e-5, help="displacement [m] (default 1e-5)")
+    ap.add_argument("--eps", type=float, help="displacement [m] (default 1e-5; 1e-4 for --motion slide, whose "
+                                              "stiffness is a hundred times smaller and would drown in the solver's tolerance)")
     ap.add_argument("--set", action="append", default=[], help="the scene overrides of the checkpoint's run")
     ap.add_argument("--work", default="layer_response", help="folder of the one-step runs")
     ap.add_argument("--plunge", default=os.path.join(HERE, "..", "..", "build", "plunge"))
+    ap.add_argument("--motion", choices=("checkerboard", "slide"), default="checkerboard",
+                    help="the layer's columns up and down in turn (default), or the whole layer along x "
+                         "(the sliding of sliding_modes.py; for tanks periodic in x)")
     ap.add_argument("--split", type=int, action="append", default=[],
                     help="layer L: its frozen stiffness split by the neighbours' layer (offset; walls: 'wall') "
                          "and into the terms of its own pressure and of the neighbours'")
     ap.add_argument("--seed", help="write CHECKPOINT with the coupled mode of least stiffness added here")
     ap.add_argument("--seed-amplitude", type=float, default=1e-5, help="its largest displacement [m]")
     a = ap.parse_args()
+    if a.eps is None:
+        a.eps = 1e-4 if a.motion == "slide" else 1e-5
     os.makedirs(a.work, exist_ok=True)
     c = read_checkpoint(a.checkpoint)
     x0, kind = c["x"], c["kind"]
@@ -193,7 +200,10 @@ def main():
     dt = t_end - c["time"]
     fluid = kind == 0
     layer, sign = layers_and_pattern(x0, fluid, dx, up)
-    grad = Gradient(c["mass"] / c["rho"], kernel_dwdr(kernel, dim, h), h, periodic_shifts(probe, dim), up)
+    axis = up  # the checkerboard moves vertically; the slide moves whole layers along x
+    if a.motion == "slide":
+        axis, sign = 0, np.where(fluid, 1.0, 0.0)
+    grad = Gradient(c["mass"] / c["rho"], kernel_dwdr(kernel, dim, h), h, periodic_shifts(probe, dim), axis)
     print(f"{a.checkpoint}: t = {c['time']:g} s, {fluid.sum()} fluid particles in {layer.max()} layers, "
           f"dx = {dx:g} m, h = {h / dx:g} dx, {kernel}, one step of {dt:g} s, eps = {a.eps:g} m")
     print(" layer  particles  height [m]   k_total   k_PPE  k_frozen  (direct)  growth [1/s]")
@@ -204,19 +214,19 @@ def main():
         sel = layer == L
         idx = np.where(sel)[0]
         pert_ckpt = os.path.join(a.work, f"layer{L}.h5")
-        displaced(a.checkpoint, pert_ckpt, c["order"], up, a.eps * sign * sel)
+        displaced(a.checkpoint, pert_ckpt, c["order"], axis, a.eps * sign * sel)
         vp, pp, steps_p = one_step(a, pert_ckpt, os.path.join(a.work, f"layer{L}"), t_end)
         ok = ok and steps_p == 1
         s = sign[idx]
         for m in range(1, n + 1):
             other = layer == m
-            K[m - 1, L - 1] = -np.mean((vp[other, up] - vb[other, up]) * sign[other]) / (a.eps * dt)
+            K[m - 1, L - 1] = -np.mean((vp[other, axis] - vb[other, axis]) * sign[other]) / (a.eps * dt)
         k_total = K[L - 1, L - 1]
         line = f" {L:5d}  {sel.sum():9d}  {x0[idx, up].mean():10.4f}  {k_total:+8.2f}"
         if symmetric:
             k_ppe = -np.mean(grad.az(x0, pp - pb, idx) * s) / a.eps
             xp = x0.copy()
-            xp[idx, up] += a.eps * s
+            xp[idx, axis] += a.eps * s
             k_direct = -np.mean((grad.az(xp, pb, idx) - grad.az(x0, pb, idx)) * s) / a.eps
             agree = abs(k_direct - (k_total - k_ppe)) <= 0.02 * max(1.0, abs(k_total), abs(k_ppe))
             ok = ok and agree
@@ -229,7 +239,7 @@ def main():
         idx = np.where(layer == L)[0]
         label = np.where(fluid, layer - L, 10 ** 6)  # solids: one label
         xp = x0.copy()
-        xp[idx, up] += a.eps * sign[idx]
+        xp[idx, axis] += a.eps * sign[idx]
         base, pert = grad.az_by(x0, pb, idx, label), grad.az_by(xp, pb, idx, label)
         print(f"layer {L}, frozen stiffness by neighbour layer (offset from it) [1/s^2]: own pressure, the "
               "neighbours', sum")
@@ -252,7 +262,7 @@ def main():
         dz = np.zeros(len(x0))
         for m in range(1, n + 1):
             dz[layer == m] = a.seed_amplitude * amplitude[m - 1] * sign[layer == m]
-        displaced(a.checkpoint, a.seed, c["order"], up, dz)
+        displaced(a.checkpoint, a.seed, c["order"], axis, dz)
         np.savez(a.seed + ".mode.npz", dz=dz, stiffness=w.real[i])  # by gid order
         print(f"seeded: {a.seed} (largest displacement {a.seed_amplitude:g} m)")
     if not ok:
