@@ -14,8 +14,9 @@ the two steps is the layer's linear response:
                                                   pressure, also computed directly as a check
 (s_a = +-1 the pattern, <> the mean over the layer). Layers are the fluid's horizontal rows found
 from the heights (a gap above a third of a spacing starts a new one), columns the distinct x of a
-layer. The symmetric gradient is the scene's Pressure/Gradient Form in the bulk and at the surface
-(for k_PPE and the check; others: only k_total).
+layer. k_PPE and the check need the scene's Pressure/Gradient Form and Surface Gradient Form to be
+Symmetric (with others only k_total is given), and they leave out what Dry Wall Gradient = Air does
+(wall particles above the water): there the check says so.
 The layers together: K[m, L], layer m's answer to layer L's checkerboard, and its eigenvalue of least
 stiffness (the coupled mode; its eigenvector shares it among the layers). --seed OUT.h5 writes the
 checkpoint with that mode added (each layer's checkerboard times its share of the eigenvector, the
@@ -23,7 +24,8 @@ largest --seed-amplitude [m]), to follow it in a run (test/layer_response_check.
 --split L prints layer L's frozen stiffness by the neighbours' layer, own and neighbours' pressure.
 --motion slide moves whole layers along x instead (uniformly; the rows' slide of sliding_modes.py).
 Usage: layer_response.py SCENE.xml CHECKPOINT.h5 [--layers 8] [--eps 1e-5] [--set PATH=VALUE]...
-                         [--work DIR] [--plunge BUILD/plunge] [--split L]... [--seed OUT.h5 [--seed-amplitude 1e-5]]
+                         [--work DIR] [--plunge BUILD/plunge] [--motion checkerboard|slide] [--split L]...
+                         [--seed OUT.h5 [--seed-amplitude 1e-5]]
 The checkpoint must come from SCENE.xml with the same --set overrides. Exit status 1 if a check
 fails (the direct frozen stiffness against k_total - k_PPE, or a run that took other than one step).
 """
