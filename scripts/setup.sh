@@ -2,7 +2,7 @@
 # Installs plunge's dependencies from Debian 12 (idempotent; quiet when all are present).
 set -euo pipefail
 packages=(cmake g++ make ccache trilinos-all-dev libptscotch-dev libhdf5-openmpi-dev openmpi-bin
-          libgtest-dev python3-numpy python3-matplotlib python3-h5py)
+          libgtest-dev python3-numpy python3-scipy python3-matplotlib python3-h5py)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
