@@ -477,7 +477,8 @@ def main():
             running = [c for c in cases if c.proc is not None and c.proc.poll() is None]
             for c in running:
                 c.interrupt()
-            unclean = [f"{c.name} (exit status {rc})" for c, rc in ((c, c.proc.wait()) for c in running) if rc != 130]
+            status = {c.name: c.proc.wait() for c in running}
+            unclean = [f"{name} (exit status {rc})" for name, rc in status.items() if rc != 130]
             if unclean:
                 print(f"[study] interrupted; not stopped at a checkpoint: {', '.join(unclean)}: they resume from "
                       "their last periodic checkpoint; run the same command again to continue", flush=True)

@@ -95,6 +95,9 @@ def scene_values(out_dir):
     }
 
 
+MEAN_WINDOW = 2e-4  # [s] the step-to-step noise of the probe pressure and the force averaged out
+
+
 def time_mean(values, times, window):
     """Mean of each sample's neighbours within window / 2 before and after it in time (the steps
     are not evenly spaced: a number of samples would span a different time early and late)."""
@@ -154,8 +157,9 @@ def analyse(out_dir):
         "vy": body["v" + up],  # vertical velocity
         "omega": body["wz"] if s["dim"] == 2 else np.sqrt(body["wx"] ** 2 + body["wy"] ** 2 + body["wz"] ** 2),
         "p_probe": body["p_probe"],
-        "p_probe_mean": time_mean(body["p_probe"], t, 2e-4),  # for plots and fixed-time values
+        "p_probe_mean": time_mean(body["p_probe"], t, MEAN_WINDOW),  # for plots and fixed-time values
         "drag": body["f" + up],  # the fluid's vertical force on the body [N/m in 2D, N in 3D]
+        "drag_mean": time_mean(body["f" + up], t, MEAN_WINDOW),
         "deceleration": (body["f" + up] / mass) / s["g"],  # upward acceleration by the fluid, in g
         "ke_body": body["ke_trans"] + body["ke_rot"],
         "ke_trans": body["ke_trans"],

@@ -97,9 +97,8 @@ def main():
         i = int(np.argmin(spread))
         at7 = [smooth_p(c, 0.007) for c in SHAPES]
 
-        def force_spread(t):  # the fluid's vertical force on the body, averaged over 0.2 ms as the pressure
-            f = [water_entry.at(t, runs[c][0]["time"], water_entry.time_mean(runs[c][0]["drag"], runs[c][0]["time"],
-                                                                             2e-4)) for c in SHAPES]
+        def force_spread(t):  # the fluid's vertical force on the body, averaged as the pressure is
+            f = [at(c, "drag_mean", t) for c in SHAPES]
             return np.ptp(f) / np.mean(f)
         return 0.005 <= times[i] <= 0.009, (
             f"closest at {times[i] * 1e3:.2f} ms (spread (max - min) / mean {spread[i]:.2f}); at 7 ms the spread is "
@@ -172,7 +171,9 @@ def main():
         if not (np.all(np.isfinite(t)) and np.all(np.isfinite(d))):
             return None, numbers
         later, farther = rising(t, RELATIVE_SPREAD["seal_time"]), rising(d, absolute=SEAL_TO_BODY_SPREAD_D)
-        return (False if False in (later, farther) else True if later and farther else None), numbers
+        if later is False or farther is False:
+            return False, numbers
+        return (True if later and farther else None), numbers
     statement("Denser cylinders pinch off later and farther from the body (figure 15)", densities, density_later)
 
     for verdict, text, numbers in lines:

@@ -43,20 +43,16 @@ from scipy.spatial import cKDTree
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
 import validation_common as vc  # noqa: E402
-from sliding_modes import dwdr  # noqa: E402
+from sliding_modes import dwdr, dwdr3d  # noqa: E402
 
 RHO = 1000.0
 
 
 def kernel_dwdr(kernel, dim, h):
-    """dW/dr of the scene's Wendland kernel in DIM dimensions (sliding_modes.dwdr is the 2D one; the
-    3D one differs by the ratio of the normalisations, as in sliding_modes.stiffness3d)."""
+    """dW/dr of the scene's Wendland kernel in DIM dimensions (sliding_modes.dwdr / dwdr3d)."""
     if kernel not in ("Wendland C2", "Wendland C4"):
         raise SystemExit(f"Kernel/Type = {kernel}: this diagnostic implements Wendland C2 and C4")
-    if dim == 2:
-        return lambda r: dwdr(kernel, r, h)
-    ratio = {"Wendland C2": (21.0 / 16.0) / (7.0 / 4.0), "Wendland C4": (495.0 / 256.0) / (9.0 / 4.0)}[kernel] / h
-    return lambda r: ratio * dwdr(kernel, r, h)
+    return (lambda r: dwdr(kernel, r, h)) if dim == 2 else (lambda r: dwdr3d(kernel, r, h))
 
 
 def layers_and_pattern(x, fluid, dx, up):
@@ -87,10 +83,10 @@ class Gradient:
         self.V, self.dwdr, self.h, self.axis = V, dwdr_, h, axis
         self.shifts = shifts
 
-    def az(self, x, p, idx):
-        return sum(own + other for own, other in self.az_by(x, p, idx, np.zeros(len(x), int)).values())
+    def accel(self, x, p, idx):
+        return sum(own + other for own, other in self.accel_by(x, p, idx, np.zeros(len(x), int)).values())
 
-    def az_by(self, x, p, idx, label):
+    def accel_by(self, x, p, idx, label):
         """The same split by the neighbours' LABEL: {label: (the p_a terms, the p_b terms)}."""
         X = np.concatenate([x + s for s in self.shifts])
         n = len(x)
@@ -123,7 +119,7 @@ def periodic_shifts(run_dir, dim):
 def read_checkpoint(path):
     with h5py.File(path, "r") as f:
         o = np.argsort(f["particles/gid"][...])
-        data = {k: f["particles/" + k][...][o] for k in ("x", "v", "kind", "mass", "rho", "p")}
+        data = {k: f["particles/" + k][...][o] for k in ("x", "kind", "mass", "rho")}
         data["time"] = float(f.attrs["time"])
         data["scene"] = f["scene"][()]
         data["order"] = o
@@ -226,10 +222,10 @@ def main():
         k_total = K[L - 1, L - 1]
         line = f" {L:5d}  {sel.sum():9d}  {x0[idx, up].mean():10.4f}  {k_total:+8.2f}"
         if symmetric:
-            k_ppe = -np.mean(grad.az(x0, pp - pb, idx) * s) / a.eps
+            k_ppe = -np.mean(grad.accel(x0, pp - pb, idx) * s) / a.eps
             xp = x0.copy()
             xp[idx, axis] += a.eps * s
-            k_direct = -np.mean((grad.az(xp, pb, idx) - grad.az(x0, pb, idx)) * s) / a.eps
+            k_direct = -np.mean((grad.accel(xp, pb, idx) - grad.accel(x0, pb, idx)) * s) / a.eps
             agree = abs(k_direct - (k_total - k_ppe)) <= 0.02 * max(1.0, abs(k_total), abs(k_ppe))
             ok = ok and agree
             line += f"  {k_ppe:+7.2f}  {k_total - k_ppe:+8.2f}  {k_direct:+8.2f}{'' if agree else ' (!)'}"
@@ -242,7 +238,7 @@ def main():
         label = np.where(fluid, layer - L, 10 ** 6)  # solids: one label
         xp = x0.copy()
         xp[idx, axis] += a.eps * sign[idx]
-        base, pert = grad.az_by(x0, pb, idx, label), grad.az_by(xp, pb, idx, label)
+        base, pert = grad.accel_by(x0, pb, idx, label), grad.accel_by(xp, pb, idx, label)
         print(f"layer {L}, frozen stiffness by neighbour layer (offset from it) [1/s^2]: own pressure, the "
               "neighbours', sum")
         total = 0.0

@@ -43,6 +43,12 @@ def dwdr(kernel, r, h):
     return 9.0 / (4.0 * np.pi * h * h) * (-14.0 / 3.0) * q * (1.0 + 2.5 * q) * t ** 5 / h
 
 
+def dwdr3d(kernel, r, h):
+    """dW/dr of the 3D Wendland C2 or C4 kernel: the 2D one times sigma_3D / sigma_2D."""
+    ratio = {"Wendland C2": (21.0 / 16.0) / (7.0 / 4.0), "Wendland C4": (495.0 / 256.0) / (9.0 / 4.0)}[kernel]
+    return ratio / h * dwdr(kernel, r, h)
+
+
 def lattice_spacings(out_dir, dx):
     """Column and row spacing (a, c) of the scene's lattice (core/Lattice.cpp fits a hexagonal one
     to the first fluid box; here: the 'Water' block)."""
@@ -125,9 +131,7 @@ def scan(n_rows):
 def stiffness3d(kernel, lattice, s, h, Y, P, n_layers, eps=1e-7):
     """K[m, n] = -d a_x(layer m) / d shift_x(layer n) in 3D: horizontal layers at heights Y (top
     first) with pressures P, in-plane grid step s, every point (Square) or those with i + j + layer
-    even (face-centred cubic in its cube axes). The 3D Wendland kernels' dW/dr is the 2D one times
-    sigma_3D / sigma_2D."""
-    norm = {"Wendland C2": (21.0 / 16.0) / (7.0 / 4.0), "Wendland C4": (495.0 / 256.0) / (9.0 / 4.0)}[kernel] / h
+    even (face-centred cubic in its cube axes)."""
     m_in = int(np.ceil(2 * h / s)) + 2
     i, j = np.meshgrid(np.arange(-m_in, m_in + 1), np.arange(-m_in, m_in + 1), indexing="ij")
     c = -np.mean(np.diff(Y))
@@ -141,7 +145,7 @@ def stiffness3d(kernel, lattice, s, h, Y, P, n_layers, eps=1e-7):
             rx = shift[m] - shift[k] - px
             r = np.sqrt(rx * rx + py * py + (Y[k] - Y[m]) ** 2)
             r[r < 1e-9 * s] = np.inf
-            g = np.where(r < 2 * h, norm * dwdr(kernel, r, h) * rx / r, 0.0)
+            g = np.where(r < 2 * h, dwdr3d(kernel, r, h) * rx / r, 0.0)
             total += -(vol / RHO) * np.sum((P[m] + P[k]) * g)
         return total
 
@@ -205,7 +209,6 @@ def checker_deep3d(kernel, axial_ratio, h, dx=0.02, m=10):
     in place, frozen pressure; per unit p / (rho dx^2), so that it is the lattice's and the kernel's,
     not the depth's (examples/hydrostatic_tank/layer_response.py measures it in a run)."""
     s, dz = staggered_steps(dx, axial_ratio)
-    norm = {"Wendland C2": (21.0 / 16.0) / (7.0 / 4.0), "Wendland C4": (495.0 / 256.0) / (9.0 / 4.0)}[kernel] / h
     m_in = int(np.ceil(2 * h / s)) + 2
     i, j = np.meshgrid(np.arange(-m_in, m_in + 1), np.arange(-m_in, m_in + 1), indexing="ij")
     layers = m + int(np.ceil(2 * h / dz)) + 2
@@ -219,7 +222,7 @@ def checker_deep3d(kernel, axial_ratio, h, dx=0.02, m=10):
             rz = Y[m] + eps - zb
             r = np.sqrt((i[keep] * s) ** 2 + (j[keep] * s) ** 2 + rz * rz)
             r[r < 1e-9 * s] = np.inf
-            g = np.where(r < 2 * h, norm * dwdr(kernel, r, h) * rz / r, 0.0)
+            g = np.where(r < 2 * h, dwdr3d(kernel, r, h) * rz / r, 0.0)
             total += -(2.0 * s * s * dz / RHO) * np.sum((P[m] + P[k]) * g)
         return total
     eps = 1e-7
@@ -269,7 +272,6 @@ def cross3d(dx=0.02):
     for lattice in ("cp", "fcc", "bct 1.8"):
         for hf in (1.5, 2.0):
             h = hf * dx
-            norm = (495.0 / 256.0) / (9.0 / 4.0) / h
             centre, dz = layer_points3d(lattice, dx, 0)
             for m in range(2):
                 here = layer_points3d(lattice, dx, m)[0]
@@ -283,7 +285,7 @@ def cross3d(dx=0.02):
                         r = np.sqrt(np.sum(pts ** 2, 1) + rz * rz)
                         ok = (r > 1e-9 * dx) & (r < 2 * h)
                         rv = np.column_stack([-pts[ok], np.full(ok.sum(), rz)])
-                        g = (norm * dwdr("Wendland C4", r[ok], h) / r[ok])[:, None] * rv
+                        g = (dwdr3d("Wendland C4", r[ok], h) / r[ok])[:, None] * rv
                         F -= np.sum(pert(pts[ok, 0], pts[ok, 1])[:, None] * g, 0)
                     out.append(" ".join(f"{v:+10.3g}" for v in F))
                 print(f"{lattice:8s} h = {hf:.1f} dx, layer {m}:  p = x^2: {out[0]}   p = y^2: {out[1]}")
