@@ -130,6 +130,12 @@ add_test(NAME verify:layer-response
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layer_response_check.py $<TARGET_FILE:plunge>
           ${CMAKE_CURRENT_BINARY_DIR}/layer-response)
 set_tests_properties(verify:layer-response PROPERTIES LABELS verification TIMEOUT 300)
+# examples/hydrostatic_tank/lattice_modes.py (the frozen-pressure stiffness of every motion the pressure
+# equation cannot see): its Jacobian against a finite difference of the gradient, a periodic box against
+# the plane waves, and its verdicts on the lattices the tanks measured (2D square slides, hexagonal keeps
+# still; the 3D body-centred tetragonal c/a 1.8 at h = 1.5 dx moves).
+add_test(NAME unit:lattice-modes COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/lattice_modes_check.py)
+set_tests_properties(unit:lattice-modes PROPERTIES LABELS unit TIMEOUT 120)
 # compare.py's flatness on a staggered 3D lattice: the initial body-centred tetragonal layers of the
 # periodic tank (tank3d_periodic.xml in a 0.3 m box, 0.3 m deep) are flat, but the part column of 2 dx at the far side (0.28-0.30 m) holds no particle of
 # the top layer, and counted its top (the layer below) as the surface: std 0.116 dx, a false FAIL. One

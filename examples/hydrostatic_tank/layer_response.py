@@ -22,9 +22,10 @@ stiffness (the coupled mode; its eigenvector shares it among the layers). --seed
 checkpoint with that mode added (each layer's checkerboard times its share of the eigenvector, the
 largest --seed-amplitude [m]), to follow it in a run (test/layer_response_check.py).
 --split L prints layer L's frozen stiffness by the neighbours' layer, own and neighbours' pressure.
---motion slide moves whole layers along x instead (uniformly; the rows' slide of sliding_modes.py).
+--motion slide moves whole layers along x instead (uniformly; the rows' slide of sliding_modes.py),
+--motion diagonal along (1, 1, 0) / sqrt(2) (3D: the nearest-neighbour direction of a square layer).
 Usage: layer_response.py SCENE.xml CHECKPOINT.h5 [--layers 8] [--eps 1e-5] [--set PATH=VALUE]...
-                         [--work DIR] [--plunge BUILD/plunge] [--motion checkerboard|slide] [--split L]...
+                         [--work DIR] [--plunge BUILD/plunge] [--motion checkerboard|slide|diagonal] [--split L]...
                          [--seed OUT.h5 [--seed-amplitude 1e-5]]
 The checkpoint must come from SCENE.xml with the same --set overrides. Exit status 1 if a check
 fails (the direct frozen stiffness against k_total - k_PPE, or a run that took other than one step).
@@ -76,11 +77,11 @@ def layers_and_pattern(x, fluid, dx, up):
 
 
 class Gradient:
-    """The symmetric gradient's acceleration along AXIS, -(1/rho) sum_b V_b (p_a + p_b) dW_ab/dx_axis,
-    of chosen particles, with the scene's periodic images."""
+    """The symmetric gradient's acceleration along the unit vector E, -(1/rho) sum_b V_b (p_a + p_b)
+    grad W_ab . E, of chosen particles, with the scene's periodic images."""
 
-    def __init__(self, V, dwdr_, h, shifts, axis):
-        self.V, self.dwdr, self.h, self.axis = V, dwdr_, h, axis
+    def __init__(self, V, dwdr_, h, shifts, e):
+        self.V, self.dwdr, self.h, self.e = V, dwdr_, h, np.asarray(e, float)
         self.shifts = shifts
 
     def accel(self, x, p, idx):
@@ -99,7 +100,7 @@ class Gradient:
             keep = d > 1e-12 * self.h
             nb, r, d = nb[keep], r[keep], d[keep]
             b = nb % n
-            g = -self.V[b] * self.dwdr(d) * r[:, self.axis] / d / RHO
+            g = -self.V[b] * self.dwdr(d) * (r @ self.e) / d / RHO
             for key in np.unique(label[b]):
                 k = label[b] == key
                 own, other = out.setdefault(int(key), (np.zeros(len(idx)), np.zeros(len(idx))))
@@ -126,12 +127,12 @@ def read_checkpoint(path):
     return data
 
 
-def displaced(src, dst, order, axis, dz):
-    """Copy of checkpoint SRC with the positions moved along AXIS by dz (given in gid order)."""
+def displaced(src, dst, order, e, dz):
+    """Copy of checkpoint SRC with the positions moved along the unit vector E by dz (given in gid order)."""
     shutil.copy(src, dst)
     with h5py.File(dst, "r+") as f:  # the datasets are in the checkpoint's own order
         x = f["particles/x"][...]
-        x[order, axis] += dz
+        x[order] += np.outer(dz, e)
         f["particles/x"][...] = x
 
 
@@ -165,9 +166,10 @@ def main():
     ap.add_argument("--set", action="append", default=[], help="the scene overrides of the checkpoint's run")
     ap.add_argument("--work", default="layer_response", help="folder of the one-step runs")
     ap.add_argument("--plunge", default=os.path.join(HERE, "..", "..", "build", "plunge"))
-    ap.add_argument("--motion", choices=("checkerboard", "slide"), default="checkerboard",
-                    help="the layer's columns up and down in turn (default), or the whole layer along x "
-                         "(the sliding of sliding_modes.py; for tanks periodic in x)")
+    ap.add_argument("--motion", choices=("checkerboard", "slide", "diagonal"), default="checkerboard",
+                    help="the layer's columns up and down in turn (default), the whole layer along x "
+                         "(the sliding of sliding_modes.py; for tanks periodic in x), or along (1, 1, 0) / sqrt(2) "
+                         "(3D, periodic in x and y)")
     ap.add_argument("--split", type=int, action="append", default=[],
                     help="layer L: its frozen stiffness split by the neighbours' layer (offset; walls: 'wall') "
                          "and into the terms of its own pressure and of the neighbours'")
@@ -175,7 +177,7 @@ def main():
     ap.add_argument("--seed-amplitude", type=float, default=1e-5, help="its largest displacement [m]")
     a = ap.parse_args()
     if a.eps is None:
-        a.eps = 1e-4 if a.motion == "slide" else 1e-5
+        a.eps = 1e-5 if a.motion == "checkerboard" else 1e-4
     os.makedirs(a.work, exist_ok=True)
     c = read_checkpoint(a.checkpoint)
     x0, kind = c["x"], c["kind"]
@@ -198,10 +200,15 @@ def main():
     dt = t_end - c["time"]
     fluid = kind == 0
     layer, sign = layers_and_pattern(x0, fluid, dx, up)
-    axis = up  # the checkerboard moves vertically; the slide moves whole layers along x
-    if a.motion == "slide":
-        axis, sign = 0, np.where(fluid, 1.0, 0.0)
-    grad = Gradient(c["mass"] / c["rho"], kernel_dwdr(kernel, dim, h), h, periodic_shifts(probe, dim), axis)
+    # The checkerboard moves vertically; the slides move whole layers along x or the diagonal.
+    e = np.eye(dim)[{"checkerboard": up, "slide": 0}.get(a.motion, 0)]
+    if a.motion == "diagonal":
+        if dim != 3:
+            raise SystemExit("--motion diagonal: a 3D checkpoint is needed")
+        e = np.array([1.0, 1.0, 0.0]) / np.sqrt(2.0)
+    if a.motion != "checkerboard":
+        sign = np.where(fluid, 1.0, 0.0)
+    grad = Gradient(c["mass"] / c["rho"], kernel_dwdr(kernel, dim, h), h, periodic_shifts(probe, dim), e)
     print(f"{a.checkpoint}: t = {c['time']:g} s, {fluid.sum()} fluid particles in {layer.max()} layers, "
           f"dx = {dx:g} m, h = {h / dx:g} dx, {kernel}, one step of {dt:g} s, eps = {a.eps:g} m")
     print(" layer  particles  height [m]   k_total   k_PPE  k_frozen  (direct)  growth [1/s]")
@@ -212,19 +219,19 @@ def main():
         sel = layer == L
         idx = np.where(sel)[0]
         pert_ckpt = os.path.join(a.work, f"layer{L}.h5")
-        displaced(a.checkpoint, pert_ckpt, c["order"], axis, a.eps * sign * sel)
+        displaced(a.checkpoint, pert_ckpt, c["order"], e, a.eps * sign * sel)
         vp, pp, steps_p = one_step(a, pert_ckpt, os.path.join(a.work, f"layer{L}"), t_end)
         ok = ok and steps_p == 1
         s = sign[idx]
         for m in range(1, n + 1):
             other = layer == m
-            K[m - 1, L - 1] = -np.mean((vp[other, axis] - vb[other, axis]) * sign[other]) / (a.eps * dt)
+            K[m - 1, L - 1] = -np.mean(((vp[other] - vb[other]) @ e) * sign[other]) / (a.eps * dt)
         k_total = K[L - 1, L - 1]
         line = f" {L:5d}  {sel.sum():9d}  {x0[idx, up].mean():10.4f}  {k_total:+8.2f}"
         if symmetric:
             k_ppe = -np.mean(grad.accel(x0, pp - pb, idx) * s) / a.eps
             xp = x0.copy()
-            xp[idx, axis] += a.eps * s
+            xp[idx] += np.outer(a.eps * s, e)
             k_direct = -np.mean((grad.accel(xp, pb, idx) - grad.accel(x0, pb, idx)) * s) / a.eps
             agree = abs(k_direct - (k_total - k_ppe)) <= 0.02 * max(1.0, abs(k_total), abs(k_ppe))
             ok = ok and agree
@@ -237,7 +244,7 @@ def main():
         idx = np.where(layer == L)[0]
         label = np.where(fluid, layer - L, 10 ** 6)  # solids: one label
         xp = x0.copy()
-        xp[idx, axis] += a.eps * sign[idx]
+        xp[idx] += np.outer(a.eps * sign[idx], e)
         base, pert = grad.accel_by(x0, pb, idx, label), grad.accel_by(xp, pb, idx, label)
         print(f"layer {L}, frozen stiffness by neighbour layer (offset from it) [1/s^2]: own pressure, the "
               "neighbours', sum")
@@ -260,7 +267,7 @@ def main():
         dz = np.zeros(len(x0))
         for m in range(1, n + 1):
             dz[layer == m] = a.seed_amplitude * amplitude[m - 1] * sign[layer == m]
-        displaced(a.checkpoint, a.seed, c["order"], axis, dz)
+        displaced(a.checkpoint, a.seed, c["order"], e, dz)
         np.savez(a.seed + ".mode.npz", dz=dz, stiffness=w.real[i])  # by gid order
         print(f"seeded: {a.seed} (largest displacement {a.seed_amplitude:g} m)")
     if not ok:
