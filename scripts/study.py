@@ -390,7 +390,7 @@ SUMMARY_COLUMNS = [
     "penetration_5ms", "penetration_10ms", "penetration_20ms", "penetration_40ms",
     "vy_5ms", "vy_10ms", "vy_20ms", "vy_40ms", "seal_time", "seal_depth", "seal_x", "seal_type",
     "seal_to_body", "vy_at_seal", "body_top_depth_at_seal", "transferred_at_seal", "body_ke_at_seal", "ke0",
-    "t_jets", "t_separation", "t_widest", "t_post_seal_jet", "t_end",
+    "t_jets", "t_separation", "t_widest", "t_collapse", "collapse_peak", "t_post_seal_jet", "t_end",
 ]
 
 

@@ -36,6 +36,11 @@ Phases (times, s; NaN where not found), in the order of the paper's figure 2:
   widest      the largest open cavity (area below the surface) between separation and seal (the
               paper's fluid-KE minimum, d-e);
   seal        above (e);
+  collapse    (not the paper's) the first time after the seal that the bubble the body carries down is
+              gone, and stays gone as the seal does (SEAL_WINDOW, SEAL_PERSISTENCE). With no air in
+              the model its walls meet at once: the water loses the kinetic energy of their approach
+              in a few steps, and the pressure pulse reaches the body (collapse_peak: the largest
+              probe pressure within COLLAPSE_WINDOW of it);
   post-seal jet  after the seal, the highest axis level (cavity.csv axis_level: the top of the water
               on the body's axis, above the sealed bubble), where it is above the surface; else the
               highest fluid within a body radius of the axis (runs without axis_level) (f).
@@ -52,6 +57,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import validation_common as vc  # noqa: E402
 
 SEAL_WINDOW, SEAL_PERSISTENCE = 0.003, 0.8
+COLLAPSE_WINDOW = 0.001  # s: the collapse's pressure pulse is looked for this far either side of it
 SEPARATION_FRACTION = 0.05
 FIXED_TIMES = (0.005, 0.01, 0.02, 0.04)  # s: penetration and velocity reported at these
 
@@ -135,6 +141,30 @@ def seal_type(depth, body_top_depth, speed, g, D):
     return "deep"
 
 
+def entry_peak(t, p, ts):
+    """The largest probe pressure P before the seal at TS (all of it when TS is NaN) and its time."""
+    i = int(np.argmax(np.where(~(t >= ts), p, -np.inf)))
+    return float(p[i]), float(t[i])
+
+
+def collapse_time(cav, ts):
+    """The first cavity measurement after the seal at TS from which the body's bubble (cavity.csv
+    attached_volume) stays gone in SEAL_PERSISTENCE of the next SEAL_WINDOW; NaN if it lasts, or if
+    there was none (the walls met on the body)."""
+    if not np.isfinite(ts):
+        return float("nan")
+    time, bubble = cav["time"], cav["attached_volume"]
+    after = np.where(time >= ts)[0]
+    if not len(after) or bubble[after[0]] <= 0:
+        return float("nan")
+    gone = bubble <= 0
+    for i in after[gone[after]]:
+        window = (time >= time[i]) & (time <= time[i] + SEAL_WINDOW)
+        if time[i] + SEAL_WINDOW <= time[-1] and gone[window].mean() >= SEAL_PERSISTENCE:
+            return float(time[i])
+    return float("nan")
+
+
 def analyse(out_dir):
     """The histories and measurements of one run, as a dict."""
     s = scene_values(out_dir)
@@ -174,10 +204,6 @@ def analyse(out_dir):
         "axis_level": cav.get("axis_level", np.full(len(cav["time"]), np.nan)),
     }
     m = {"D": s["D"], "dx": s["dx"], "measure": s["measure"], "mass": mass, "ke0": float(h["ke_body"][0])}
-    ip = int(np.argmax(h["p_probe"]))
-    m["peak_pressure"], m["t_peak"] = float(h["p_probe"][ip]), float(t[ip])
-    # The probe pressure peaks at the first step (the impact singularity of potential theory: its
-    # value there depends on dt and dx), so it is also reported at fixed times, averaged over 0.2 ms.
     for tf in (0.001, 0.005):
         m[f"p_{tf * 1e3:g}ms"] = at(tf, t, h["p_probe_mean"])
     for tf in FIXED_TIMES:
@@ -220,6 +246,16 @@ def analyse(out_dir):
         ts = float("nan")
         m.update(seal_time=ts, seal_x=ts, seal_depth=ts, body_top_depth_at_seal=ts, seal_type="open",
                  seal_to_body=ts, vy_at_seal=ts, transferred_at_seal=ts, body_ke_at_seal=ts)
+    # The entry's peak probe pressure: before the seal (after it the bubble's collapse can give a
+    # larger pulse, reported apart). It comes at the first step (the impact singularity of potential
+    # theory: its value there depends on dt and dx), so it is also reported at fixed times, averaged
+    # over 0.2 ms.
+    m["peak_pressure"], m["t_peak"] = entry_peak(t, h["p_probe"], ts)
+    tc = collapse_time(cav, ts)
+    m["collapse_peak"] = float("nan")
+    if np.isfinite(tc):
+        near = np.abs(t - tc) <= COLLAPSE_WINDOW
+        m["collapse_peak"] = float(np.max(h["p_probe"][near])) if near.any() else float("nan")
 
     # Phases.
     phases = {"impact": 0.0}
@@ -233,6 +269,7 @@ def analyse(out_dir):
     else:
         phases["widest"] = float("nan")
     phases["seal"] = ts
+    phases["collapse"] = tc
     phases["post-seal jet"] = float("nan")
     if np.isfinite(ts) and (cav["time"] > ts).any():
         after = cav["time"] > ts
@@ -248,7 +285,7 @@ def analyse(out_dir):
 
 
 PHASE_COLOURS = {"impact": "k", "jets": "tab:orange", "separation": "tab:green", "widest": "tab:purple",
-                 "seal": "tab:red", "post-seal jet": "tab:brown"}
+                 "seal": "tab:red", "collapse": "tab:blue", "post-seal jet": "tab:brown"}
 
 
 def plot_energy(h, m, ax, title=""):

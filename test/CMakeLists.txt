@@ -339,6 +339,10 @@ set_tests_properties(unit:study-stalled-case PROPERTIES LABELS unit TIMEOUT 240)
 # scripts/study.py interrupted (SIGINT) hands the SIGINT to the running case itself, under mpirun to
 # its ranks (mpirun would take them down before their checkpoint): on 1 and on 2 ranks a stand-in
 # for plunge (test/data/plunge_checkpoints.sh) writes one file per rank and the driver exits 130.
+# scripts/water_entry.py's bubble collapse (the first measurement after the seal from which the body's
+# bubble stays gone) and the entry's peak (before the seal), on made-up histories.
+add_test(NAME unit:water-entry-phases COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/water_entry_phases_check.py)
+set_tests_properties(unit:water-entry-phases PROPERTIES LABELS unit)
 add_test(NAME unit:study-interrupt COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_interrupt_check.py)
 set_tests_properties(unit:study-interrupt PROPERTIES LABELS unit TIMEOUT 180)
 # The paper's von Karman model of the sphere's entry (scripts/von_karman.py, Eqs. 17-24): closed

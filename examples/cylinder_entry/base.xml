@@ -3,8 +3,9 @@
      4.6), no constraint on any degree of freedom. The undisturbed surface is y = 0, the cylinder
      starts touching it. Every case (circle.xml, ar*.xml, spin*.xml, rho*.xml) includes this file and
      changes only what the case is about; paper.study.xml lists them for scripts/study.py.
-     Tank 8 D x 8 D: the impact, jets and separation do not feel its walls, the late entry and the
-     seal do (tank_wide.xml, 12 D x 10 D, moves the seal by 11 %: README).
+     Tank 8 D x 8 D: the impact, jets and seal time do not feel its walls beyond the resolution's
+     spread, the late entry does (tank_wide.xml, 12 D x 10 D, at D / dx = 20: the speed up to 4.6 %
+     faster from 40 ms on, the penetration up to 2.5 % deeper: README).
      D / dx = 40 (dx = 0.635 mm): about 103 000 particles. -->
 <ParameterList name="Scene">
   <Parameter name="Name" type="string" value="cylinder_entry"/>

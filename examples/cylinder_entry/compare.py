@@ -185,7 +185,9 @@ def main():
                 ("penetration_20ms", "pen. 20 ms [D]", "D", ".3f"), ("penetration_40ms", "pen. 40 ms [D]", "D", ".3f"),
                 ("vy_20ms", "vy 20 ms [m/s]", 1, ".3f"), ("seal_time", "seal [ms]", 1e3, ".1f"),
                 ("seal_depth", "seal depth [D]", "D", ".2f"), ("seal_type", "type", "", ""),
-                ("transferred_at_seal", "to fluid at seal / KE0", "KE0", ".2f"), ("t_end", "end [ms]", 1e3, ".0f"),
+                ("transferred_at_seal", "to fluid at seal / KE0", "KE0", ".2f"),
+                ("t_collapse", "bubble gone [ms]", 1e3, ".1f"), ("collapse_peak", "p then [kPa]", 1e-3, ".1f"),
+                ("t_end", "end [ms]", 1e3, ".0f"),
                 ("step_time_s", "steps' time [s]", 1, ",.0f")]
         with open(a.table, "w") as f:
             f.write("| " + " | ".join(c[1] for c in cols) + " |\n|" + "---|" * len(cols) + "\n")
