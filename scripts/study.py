@@ -31,8 +31,9 @@ each case that finishes ok in ARCHIVE at once (scripts/keep_histories.py: its hi
 and its summary row), for studies longer than the life of their run folders.
 
 Writes into DIR: summary.csv (one row per case, scripts/water_entry.py's measurements: peak probe
-pressure and its time, the probe pressure at 1 and 5 ms, penetration and velocity at fixed times,
-seal time/depth/type, energy transferred at the seal; run_time_s, the wall time of the case's last
+pressure before the seal and its time, the probe pressure at 1 and 5 ms, penetration and velocity at
+fixed times, seal time/depth/type, energy transferred at the seal, the phases' times, the bubble's
+collapse and its pressure pulse; run_time_s, the wall time of the case's last
 run, and step_time_s, its steps' own times summed over every step, also those run before a resume),
 figures/QUANTITY.png (one curve per case), figures/energy_NAME.png (energies with the entry's
 phases marked) and figures/strip_NAME.png (particles at the phases).

@@ -285,7 +285,7 @@ def analyse(out_dir):
 
 
 PHASE_COLOURS = {"impact": "k", "jets": "tab:orange", "separation": "tab:green", "widest": "tab:purple",
-                 "seal": "tab:red", "collapse": "tab:blue", "post-seal jet": "tab:brown"}
+                 "seal": "tab:red", "collapse": "tab:cyan", "post-seal jet": "tab:brown"}
 
 
 def plot_energy(h, m, ax, title=""):

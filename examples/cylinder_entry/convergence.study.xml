@@ -1,6 +1,6 @@
 <!-- The circle at three resolutions (a sweep of Geometry/Particle Spacing): D / dx = 20, 28 and 40. Compare probe peak
      pressure, penetration at 20 ms and seal time in summary.csv; and the tank's size: the circle in a
-     tank 12 D wide and 10 D deep (tank_wide.xml) at D / dx = 20. -->
+     tank 12 D wide and 10 D deep (tank_wide.xml) at D / dx = 20 and 40 (the study's base resolution). -->
 <ParameterList name="Study">
   <Parameter name="Output" type="string" value="output/cylinder_entry/convergence"/>
   <ParameterList name="Sweeps">
@@ -17,6 +17,9 @@
       <ParameterList name="Sets">
         <Parameter name="spacing" type="string" value="Geometry/Particle Spacing=0.00127"/>
       </ParameterList>
+    </ParameterList>
+    <ParameterList name="wide_tank_D40">
+      <Parameter name="Scene" type="string" value="tank_wide.xml"/>
     </ParameterList>
   </ParameterList>
 </ParameterList>

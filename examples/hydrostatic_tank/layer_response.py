@@ -201,11 +201,10 @@ def main():
     fluid = kind == 0
     layer, sign = layers_and_pattern(x0, fluid, dx, up)
     # The checkerboard moves vertically; the slides move whole layers along x or the diagonal.
-    e = np.eye(dim)[{"checkerboard": up, "slide": 0}.get(a.motion, 0)]
-    if a.motion == "diagonal":
-        if dim != 3:
-            raise SystemExit("--motion diagonal: a 3D checkpoint is needed")
-        e = np.array([1.0, 1.0, 0.0]) / np.sqrt(2.0)
+    if a.motion == "diagonal" and dim != 3:
+        raise SystemExit("--motion diagonal: a 3D checkpoint is needed")
+    e = {"checkerboard": np.eye(dim)[up], "slide": np.eye(dim)[0],
+         "diagonal": np.array([1.0, 1.0, 0.0]) / np.sqrt(2.0)}[a.motion]
     if a.motion != "checkerboard":
         sign = np.where(fluid, 1.0, 0.0)
     grad = Gradient(c["mass"] / c["rho"], kernel_dwdr(kernel, dim, h), h, periodic_shifts(probe, dim), e)
