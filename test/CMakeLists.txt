@@ -161,9 +161,9 @@ add_test(NAME check:close-packed-layers-2d-fails
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> check ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/scene.xml --set "Geometry/Lattice=Close Packed Layers")
 set_tests_properties(check:close-packed-layers-2d-fails PROPERTIES LABELS params
   PASS_REGULAR_EXPRESSION "Close Packed Layers is implemented in 3D only.*exit status [1-9]")
-add_test(NAME check:fcc-lattice-periodic-box-must-span
+add_test(NAME check:staggered-lattice-periodic-box-must-span
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> check ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/tank3d.xml --set "Domain/Periodic=x")
-set_tests_properties(check:fcc-lattice-periodic-box-must-span PROPERTIES LABELS params
+set_tests_properties(check:staggered-lattice-periodic-box-must-span PROPERTIES LABELS params
   PASS_REGULAR_EXPRESSION "Periodic' axis x: the first fluid box must span the domain.*exit status [1-9]")
 add_test(NAME check:hexagonal-lattice-periodic-fails
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh $<TARGET_FILE:plunge> check ${PROJECT_SOURCE_DIR}/examples/taylor_green/scene.xml --set "Geometry/Lattice=Hexagonal")

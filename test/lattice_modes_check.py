@@ -30,9 +30,8 @@ def jacobian_against_difference(dim, kernel):
     grid = np.stack(np.meshgrid(*[np.arange(n)] * dim, indexing="ij"), -1).reshape(-1, dim) * dx
     x = grid + rng.uniform(-0.15, 0.15, grid.shape) * dx
     p = 1000.0 + 300.0 * rng.uniform(size=len(x))
-    kind = np.zeros(len(x), int)
     free = np.arange(len(x))
-    J, _ = lm.snapshot_jacobian(x, p, kind, dx, h, kernel, [np.zeros(dim)], free)
+    J, _ = lm.snapshot_jacobian(x, p, dx, h, kernel, [np.zeros(dim)], free)
     J = J.toarray()
     V = np.full(len(x), dx ** dim)
     dwdr = lm.derivatives
@@ -63,8 +62,7 @@ def box_against_bloch():
     x = ij @ A
     spans = [nx * A[0], ny * A[1]]
     shifts = [i * spans[0] + j * spans[1] for i in (-1, 0, 1) for j in (-1, 0, 1)]
-    J, _ = lm.snapshot_jacobian(x, np.full(len(x), p), np.zeros(len(x), int), dx, hf * dx, kernel, shifts,
-                                np.arange(len(x)))
+    J, _ = lm.snapshot_jacobian(x, np.full(len(x), p), dx, hf * dx, kernel, shifts, np.arange(len(x)))
     box = np.sort(np.linalg.eigvalsh(J.toarray()))
     B = 2 * np.pi * np.linalg.inv(A).T
     f = np.stack(np.meshgrid(np.arange(nx) / nx, np.arange(ny) / ny, indexing="ij"), -1).reshape(-1, 2)

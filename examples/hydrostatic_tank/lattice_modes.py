@@ -16,10 +16,12 @@ and d a_a / d x_a = -sum_b of the same. A mode of stiffness k = -eigenvalue < 0 
   p / (rho dx^2): negative, the deep fluid leaves the lattice in that wave at sqrt(-k p / (rho dx^2))
   whatever the pressure equation does. Where none is negative (k -> 0 as q -> 0), the margin is the
   least k / |q dx|^2, a shear stiffness per unit p q^2 / rho. 2D: the square and
-  hexagonal lattices; 3D: the simple cubic one and the body-centred tetragonal ones of c/a 1 (body-
-  centred cubic) to 2 (sqrt(2): face-centred cubic); Wendland C2 and C4, h = 1.3 ... 2.5 dx.
+  hexagonal lattices; 3D: the simple cubic one and the body-centred tetragonal ones of c/a 1
+  (body-centred cubic), 1.2, sqrt(2) (face-centred cubic), 1.6, 1.8 and 2; Wendland C2 and C4,
+  h = 1.3 ... 2.5 dx.
 --snapshot RUN/particles_N.h5: J of a run's snapshot (its own positions and pressures; solids held
-  in place, the scene's periodic images; RUN/scene.resolved.xml gives dx, h and the kernel) and its
+  in place, the scene's periodic images, volumes dx^dim as plunge's lattices give them;
+  RUN/scene.resolved.xml gives dx, h and the kernel) and its
   most unstable modes, with where they sit, how horizontal they are and how much they change the
   density sums. --below Z keeps the fluid under height Z free (the rest held): a smaller matrix.
 Usage: lattice_modes.py [--table] [--nq 24]
@@ -32,11 +34,13 @@ import sys
 import h5py
 import numpy as np
 import scipy.linalg
+import scipy.sparse
 from scipy.spatial import cKDTree
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
 import validation_common as vc  # noqa: E402
+from layer_response import periodic_shifts  # noqa: E402
 from sliding_modes import dwdr, dwdr3d  # noqa: E402
 
 RHO = 1000.0
@@ -136,10 +140,10 @@ def table(nq):
             print(f"| {label} | {kernel} | " + " | ".join(cells) + " |", flush=True)
 
 
-def snapshot_jacobian(x, p, kind, dx, h, kernel, shifts, free):
-    """J (sparse, 3 x 3 blocks per pair of free fluid particles) and C (the density sums' derivative,
-    one row per free particle) of a snapshot, at its frozen pressures."""
-    import scipy.sparse as sp
+def snapshot_jacobian(x, p, dx, h, kernel, shifts, free):
+    """J (sparse, a dim x dim block per pair of the FREE particles) and C (the density sums'
+    derivative, one row per free particle) of particles at X with frozen pressures P; the others are
+    held in place, SHIFTS are the periodic images."""
     dim = x.shape[1]
     n = len(x)
     index = -np.ones(n, int)
@@ -169,8 +173,8 @@ def snapshot_jacobian(x, p, kind, dx, h, kernel, shifts, free):
         ccol.append(np.concatenate([dim * i + np.arange(dim), (dim * fb[m][:, None] + np.arange(dim)).ravel()]))
         cval.append(np.concatenate([G.sum(0), -G[m].ravel()]) * V)
     size = dim * len(free)
-    J = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(size, size))
-    Cm = sp.csr_matrix((np.concatenate(cval), (np.concatenate(crow), np.concatenate(ccol))), shape=(len(free), size))
+    J = scipy.sparse.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(size, size))
+    Cm = scipy.sparse.csr_matrix((np.concatenate(cval), (np.concatenate(crow), np.concatenate(ccol))), shape=(len(free), size))
     return J, Cm
 
 
@@ -185,10 +189,8 @@ def snapshot(path, below, modes):
         x, p, kind = f["position"][...], f["pressure"][...], f["kind"][...]
         t = float(f.attrs["time"])
     dim = x.shape[1]
-    sys.path.insert(0, HERE)
-    from layer_response import periodic_shifts
     free = np.where((kind == 0) & (x[:, dim - 1] < below))[0]
-    J, Cm = snapshot_jacobian(x, p, kind, dx, h, kernel, periodic_shifts(run, dim), free)
+    J, Cm = snapshot_jacobian(x, p, dx, h, kernel, periodic_shifts(run, dim), free)
     asym = abs(J - J.T).max() / abs(J).max()
     A = 0.5 * (J + J.T).toarray()  # symmetric for equal volumes; the rest is round-off
     w, vec = scipy.linalg.eigh(A, subset_by_index=[len(A) - modes, len(A) - 1], driver="evr")
@@ -197,7 +199,6 @@ def snapshot(path, below, modes):
     print("  k [1/s^2]  grows [1/s]  centre (x, y, z) [m]      horizontal  particles  density change (random motion: 1)")
     xf = x[free]
     random_change = np.sqrt((Cm.multiply(Cm)).sum() / Cm.shape[1])
-    out = []
     for m in np.argsort(-w):
         v = vec[:, m].reshape(-1, dim)
         a2 = (v ** 2).sum(1)
@@ -209,8 +210,6 @@ def snapshot(path, below, modes):
         grows = f"{np.sqrt(-k):8.2f}" if k < 0 else "       -"
         print(f"  {k:+9.2f}  {grows}     ({', '.join(f'{c:.3f}' for c in centre)})  {horizontal:10.2f}  "
               f"{spread:9.0f}  {change:.1e}")
-        out.append((k, centre, horizontal, change))
-    return out
 
 
 def main():

@@ -1,9 +1,12 @@
 <!-- Hydrostatic tank in 3D: water 0.3 m deep (z up) in a brim-full box 0.3 m x 0.3 m, walls on the four
-     sides and the bottom, on the face-centred cubic lattice. Target: p = rho g (H - z) within 1 %
-     away from the first layer; max speed < 1e-3 sqrt(gH) = 1.7 mm/s over 5 000 steps after settling.
-     NOT MET yet (README.md, "In 3D"): a cell sinking under the middle of the surface grows at about
-     2 /s after settling, on this lattice at h = 1.5 and 2 dx and with steps of 2 and 4 ms. Without side
-     walls (tank3d_periodic.xml, body-centred tetragonal at h = 2 dx) the targets are met over 5 000 steps. -->
+     sides and the bottom, on the body-centred cubic lattice (Body Centred Tetragonal, c/a = 1). Target:
+     p = rho g (H - z) within 1 % away from the first layer; max speed < 1e-3 sqrt(gH) = 1.7 mm/s over
+     5 000 steps after settling. NOT MET yet (README.md, "In 3D"): p within 0.13 % and the water below
+     the surface still for the 5 000 steps, but the surface at the walls and vertical edges moves at
+     1.5-11.7 mm/s. This lattice is the one 3D lattice whose deep fluid has no unstable motion that the
+     pressure equation cannot see at h = 1.5 dx with Wendland C4 (lattice_modes.py); on the face-centred
+     cubic lattice a cell sank under the surface, on c/a = 1.8 the deep layers slid. Without side walls
+     (tank3d_periodic.xml, c/a 1.8 at h = 2 dx) the targets are met over 5 000 steps. -->
 <ParameterList name="Scene">
   <Parameter name="Name" type="string" value="hydrostatic_tank_3d"/>
   <ParameterList name="Domain">
@@ -18,7 +21,8 @@
   </ParameterList>
   <ParameterList name="Geometry">
     <Parameter name="Particle Spacing" type="double" value="0.02"/>
-    <Parameter name="Lattice" type="string" value="Face Centred Cubic"/>
+    <Parameter name="Lattice" type="string" value="Body Centred Tetragonal"/>
+    <Parameter name="Axial Ratio" type="double" value="1.0"/>
     <ParameterList name="Blocks">
       <ParameterList name="Water">
         <Parameter name="Kind" type="string" value="Fluid"/>
@@ -37,10 +41,15 @@
   </ParameterList>
   <ParameterList name="Kernel">
     <Parameter name="Type" type="string" value="Wendland C4"/>
-    <!-- Wendland C4 at h = 1.5 dx: the face-centred cubic layers are stiff against sliding
-         (sliding_modes.py scan3d: +1.7 1/s^2; the cubic lattice slides, -108). At h = 2 dx (+0.2)
-         the sinking cell grows faster than the settling damps it (README). -->
+    <!-- Wendland C4 at h = 1.5 dx: on the body-centred cubic lattice every motion of the deep fluid
+         that the pressure equation cannot see is stable (lattice_modes.py: +3.1e-4; at 2 dx +2.8e-5). -->
     <Parameter name="Smoothing Length Factor" type="double" value="1.5"/>
+  </ParameterList>
+  <ParameterList name="Free Surface">
+    <!-- At h = 1.5 dx the second layer's Shepard sum is above the default 0.95: counted as a surface
+         row it resists the layers' checkerboard (README, layer_response.py). -->
+    <Parameter name="Support Threshold" type="double" value="0.99"/>
+    <Parameter name="Transition Width" type="double" value="0.01"/>
   </ParameterList>
   <ParameterList name="Physics">
     <Parameter name="Modules" type="string" value="Body Force, Viscosity, Free Surface, Pressure Projection, Walls"/>
