@@ -1,12 +1,11 @@
 <!-- Hydrostatic tank in 3D: water 0.3 m deep (z up) in a brim-full box 0.3 m x 0.3 m, walls on the four
-     sides and the bottom, on the body-centred cubic lattice (Body Centred Tetragonal, c/a = 1). Target:
-     p = rho g (H - z) within 1 % away from the first layer; max speed < 1e-3 sqrt(gH) = 1.7 mm/s over
-     5 000 steps after settling. NOT MET yet (README.md, "In 3D"): p within 0.13 % and the water below
-     the surface still for the 5 000 steps, but the surface at the walls and vertical edges moves at
-     1.5-11.7 mm/s. This lattice is the one 3D lattice whose deep fluid has no unstable motion that the
-     pressure equation cannot see at h = 1.5 dx with Wendland C4 (lattice_modes.py); on the face-centred
-     cubic lattice a cell sank under the surface, on c/a = 1.8 the deep layers slid. Without side walls
-     (tank3d_periodic.xml, c/a 1.8 at h = 2 dx) the targets are met over 5 000 steps. -->
+     sides and the bottom, on the body-centred tetragonal lattice with c/a = 1.2, Wendland C4 at
+     h = 1.5 dx, the second layer a surface row (Support Threshold 0.99). Target: p = rho g (H - z)
+     within 1 % away from the first layer; max speed < 1e-3 sqrt(gH) = 1.7 mm/s over 5 000 steps after
+     settling; a flat surface. MET (README.md, "In 3D"): 0.123 mm/s, p within 0.79 %,
+     the surface flat to 0.0043 dx. On this lattice and h every motion of the deep fluid that the
+     pressure equation cannot see is stable (lattice_modes.py: +1.4e-4); on c/a = 1.8 the deep layers
+     slid, on c/a = 1 the top layer moved next to the walls. -->
 <ParameterList name="Scene">
   <Parameter name="Name" type="string" value="hydrostatic_tank_3d"/>
   <ParameterList name="Domain">
@@ -22,7 +21,7 @@
   <ParameterList name="Geometry">
     <Parameter name="Particle Spacing" type="double" value="0.02"/>
     <Parameter name="Lattice" type="string" value="Body Centred Tetragonal"/>
-    <Parameter name="Axial Ratio" type="double" value="1.0"/>
+    <Parameter name="Axial Ratio" type="double" value="1.2"/>
     <ParameterList name="Blocks">
       <ParameterList name="Water">
         <Parameter name="Kind" type="string" value="Fluid"/>
@@ -41,8 +40,9 @@
   </ParameterList>
   <ParameterList name="Kernel">
     <Parameter name="Type" type="string" value="Wendland C4"/>
-    <!-- Wendland C4 at h = 1.5 dx: on the body-centred cubic lattice every motion of the deep fluid
-         that the pressure equation cannot see is stable (lattice_modes.py: +3.1e-4; at 2 dx +2.8e-5). -->
+    <!-- Wendland C4 at h = 1.5 dx: on c/a = 1.2 every motion of the deep fluid that the pressure
+         equation cannot see is stable (lattice_modes.py: +1.4e-4; c/a 1: +3.1e-4, but its top layer
+         moves next to the walls). -->
     <Parameter name="Smoothing Length Factor" type="double" value="1.5"/>
   </ParameterList>
   <ParameterList name="Free Surface">
