@@ -122,6 +122,13 @@ set(dir ${CMAKE_CURRENT_BINARY_DIR}/verify-tank3d-periodic)
 add_test(NAME verify:tank3d-periodic
   COMMAND sh -c "$<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/tank3d_periodic.xml --output ${dir} --threads 1 --set 'Time Stepping/Settling Time=1.0' --set 'Time Stepping/End Time=0.5' > ${dir}.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/compare.py ${dir} --plot ${dir}.png")
 set_tests_properties(verify:tank3d-periodic PROPERTIES LABELS verification TIMEOUT 900)
+# The 3D tank walled on four sides (tank3d.xml: body-centred tetragonal c/a 1.2, C4, h = 1.5 dx), its
+# 4 s of settling and 1 s (500 steps) from rest: compare.py's three targets decide (measured 0.068 mm/s
+# against 1.7, p 0.79 %, 0.0043 dx; the full 5 000 steps by hand: 0.123 mm/s).
+set(dir ${CMAKE_CURRENT_BINARY_DIR}/verify-tank3d-walled)
+add_test(NAME verify:tank3d-walled
+  COMMAND sh -c "$<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/tank3d.xml --output ${dir} --threads 2 --set 'Time Stepping/End Time=1.0' > ${dir}.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/hydrostatic_tank/compare.py ${dir} --plot ${dir}.png")
+set_tests_properties(verify:tank3d-walled PROPERTIES LABELS verification TIMEOUT 900 PROCESSORS 2)
 # examples/hydrostatic_tank/layer_response.py (the layers' checkerboard stiffness from one-step
 # responses of plunge) against a run: the coupled mode it seeds in the settled 2D tank oscillates at its
 # predicted sqrt(k) within 15 % (measured 8 %), and its frozen-pressure part agrees with the direct sum.
