@@ -40,8 +40,7 @@ from scipy.spatial import cKDTree
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
 import validation_common as vc  # noqa: E402
-from layer_response import periodic_shifts  # noqa: E402
-from sliding_modes import dwdr, dwdr3d  # noqa: E402
+from layer_response import kernel_dwdr, periodic_shifts  # noqa: E402
 
 RHO = 1000.0
 KERNELS = ("Wendland C2", "Wendland C4")
@@ -50,7 +49,7 @@ H_FACTORS = (1.3, 1.5, 1.75, 2.0, 2.25, 2.5)
 
 def derivatives(kernel, dim, r, h):
     """W'(r) and W''(r) of the DIM-dimensional Wendland kernel (W'' by central difference)."""
-    f = (lambda s: dwdr(kernel, s, h)) if dim == 2 else (lambda s: dwdr3d(kernel, s, h))
+    f = kernel_dwdr(kernel, dim, h)
     eps = 1e-6 * h
     return f(r), (f(r + eps) - f(r - eps)) / (2 * eps)
 
