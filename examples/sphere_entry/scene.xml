@@ -1,10 +1,10 @@
 <!-- The paper's 3D case (Nair & Tomar 2016, section 4, figures 16-19): a sphere of D = 1 in
      (0.0254 m), neutrally buoyant, enters still water at V0 = 1.6 m/s at first contact
      (Fr = V0 / sqrt(gD) = 3.2), free in every degree of freedom. The undisturbed surface is z = 0;
-     the sphere starts touching it. Tank 4 D x 4 D x 3 D deep: the impact (the deceleration peak
-     comes at 0.2 r of immersion, under 2 ms) does not feel its walls. scripts/von_karman.py
+     the sphere starts D/4 above it (below). Tank 4 D x 4 D x 3 D deep: the impact (the deceleration
+     peak comes at 0.2 r of immersion, under 2 ms) does not feel its walls. scripts/von_karman.py
      compares the deceleration with the paper's von Karman model (Eq. 24).
-     D / dx = 20 (dx = 1.27 mm): 510 012 particles; a set of Geometry/Particle Spacing gives
+     D / dx = 20 (dx = 1.27 mm): 509 908 particles; a set of Geometry/Particle Spacing gives
      the convergence series (README). -->
 <ParameterList name="Scene">
   <Parameter name="Name" type="string" value="sphere_entry"/>
