@@ -350,6 +350,9 @@ set_tests_properties(unit:study-stalled-case PROPERTIES LABELS unit TIMEOUT 240)
 # bubble stays gone) and the entry's peak (before the seal), on made-up histories.
 add_test(NAME unit:water-entry-phases COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/water_entry_phases_check.py)
 set_tests_properties(unit:water-entry-phases PROPERTIES LABELS unit)
+# examples/sphere_entry/approach.py (the fluid's push before contact) on made-up falls.
+add_test(NAME unit:sphere-approach COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sphere_approach_check.py)
+set_tests_properties(unit:sphere-approach PROPERTIES LABELS unit)
 add_test(NAME unit:study-interrupt COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_interrupt_check.py)
 set_tests_properties(unit:study-interrupt PROPERTIES LABELS unit TIMEOUT 180)
 # The paper's von Karman model of the sphere's entry (scripts/von_karman.py, Eqs. 17-24): closed
