@@ -1,6 +1,7 @@
 <!-- The paper's water-entry study (Nair & Tomar 2016, section 4): every case at the default
      resolution D / dx = 40.   /usr/bin/python3 scripts/study.py examples/cylinder_entry/paper.study.xml
-     (about 5.5 h of CPU on this machine, 2 cases at a time). A quicker pass at D / dx = 20:
+     (the ten cases' steps took 14.6 h of one core on this machine, so about 7.5 h at 2 cases at a
+     time; README). A quicker pass at D / dx = 20:
      add  set "Geometry/Particle Spacing=0.00127"  and  output output/cylinder_entry/study_D20. -->
 <ParameterList name="Study">
   <Parameter name="Output" type="string" value="output/cylinder_entry/study"/>

@@ -1,0 +1,52 @@
+"""The tank-size check: the same case in tanks of different sizes, against the largest.
+
+    tank_check.py RUN[:label] ... REFERENCE[:label]
+
+Each RUN is a finished run folder or a kept case (scripts/keep_histories.py); the last one is the
+reference (the largest tank). Prints, as Markdown, the reference's penetration and vertical speed at
+fixed times and each other tank's difference from it, then the impact's numbers and the seal.
+README ("The tank") compares these differences with the resolution's spread.
+"""
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+import water_entry as we  # noqa: E402
+
+TIMES = (0.005, 0.01, 0.02, 0.04, 0.06, 0.08, 0.1, 0.15, 0.2, 0.25)
+
+
+def row(cells):
+    return "| " + " | ".join(cells) + " |"
+
+
+def main():
+    if len(sys.argv) < 3:
+        raise SystemExit(__doc__)
+    runs = []
+    for spec in sys.argv[1:]:
+        d, _, label = spec.partition(":")
+        runs.append((label or os.path.basename(os.path.normpath(d)), *we.analyse(d)))
+    ref_label, ref, ref_m = runs[-1]
+    end = min(h["time"][-1] for _, h, _ in runs)
+    ts = [t for t in TIMES if t <= end + 1e-9]
+    D = ref_m["D"]
+    print(row(["t [ms]"] + [f"{t * 1e3:g}" for t in ts]))
+    print(row(["---"] * (len(ts) + 1)))
+    for q, name, scale in (("penetration", "penetration", 1.0 / D), ("vy", "speed", -1.0)):
+        r = [we.at(t, ref["time"], ref[q]) for t in ts]
+        unit = "D" if q == "penetration" else "m/s"
+        print(row([f"{name}, {ref_label} [{unit}]"] + [f"{v * scale:.3f}" for v in r]))
+        for label, h, _ in runs[:-1]:
+            v = [we.at(t, h["time"], h[q]) for t in ts]
+            print(row([f"{label}, difference"] + [f"{(abs(a) - abs(b)) / abs(b) * 100:+.1f} %" for a, b in zip(v, r)]))
+    print()
+    print(row(["tank", "peak p [kPa]", "p 1 ms [kPa]", "p 5 ms [kPa]", "seal [ms]", "seal depth [D]", "type", "steps' time [s]"]))
+    print(row(["---"] * 8))
+    for label, _, m in runs:
+        print(row([label, f"{m['peak_pressure'] / 1e3:.1f}", f"{m['p_1ms'] / 1e3:.2f}", f"{m['p_5ms'] / 1e3:.2f}",
+                   f"{m['seal_time'] * 1e3:.1f}", f"{m['seal_depth'] / D:.2f}", m["seal_type"], f"{m['step_time_s']:.0f}"]))
+
+
+if __name__ == "__main__":
+    main()
