@@ -353,6 +353,14 @@ set_tests_properties(unit:water-entry-phases PROPERTIES LABELS unit)
 # examples/sphere_entry/approach.py (the fluid's push before contact) on made-up falls.
 add_test(NAME unit:sphere-approach COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sphere_approach_check.py)
 set_tests_properties(unit:sphere-approach PROPERTIES LABELS unit)
+# examples/cylinder_entry/tank_check.py on the kept tank-size runs (gzipped archives): the 12 D x 10 D
+# tank's penetration within 0.4 % of the 16 D x 12 D tank's at 20-100 ms (README, "The tank").
+set(kept ${PROJECT_SOURCE_DIR}/examples/cylinder_entry/results/convergence_hexagonal/cases)
+add_test(NAME regression:tank-check
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/cylinder_entry/tank_check.py
+          ${kept}/circle_D20:base ${kept}/wide_tank_D20:wide ${kept}/wider_tank_D20:wider)
+set_tests_properties(regression:tank-check PROPERTIES LABELS regression
+  PASS_REGULAR_EXPRESSION "\\| wide, difference \\| -0\\.2 % \\| -0\\.2 % \\| -0\\.3 % \\| -0\\.4 % \\| -0\\.4 % \\| -0\\.3 % \\| -0\\.2 % \\|.*exit status 0")
 add_test(NAME unit:study-interrupt COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_interrupt_check.py)
 set_tests_properties(unit:study-interrupt PROPERTIES LABELS unit TIMEOUT 180)
 # The paper's von Karman model of the sphere's entry (scripts/von_karman.py, Eqs. 17-24): closed
