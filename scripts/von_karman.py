@@ -103,14 +103,19 @@ def entry_peak(decel):
     return end + int(np.argmax(decel[end:])), end
 
 
+def body_mass(body):
+    """A body's mass from its bodies.csv history: 2 KE / |V|^2 over the steps it moves."""
+    speed2 = body["vx"] ** 2 + body["vy"] ** 2 + body["vz"] ** 2
+    moving = speed2 > 0
+    return float(np.median(2.0 * body["ke_trans"][moving] / speed2[moving]))
+
+
 def run_entry(run_dir, radius, surface):
     """A plunge run's sphere from first contact: dict of t, decel (fz / m), vz, p_probe, m, V0."""
     import validation_common as vc
     body = vc.read_bodies(run_dir)[0]
     t, z, vz, fz = body["time"], body["z"], body["vz"], body["fz"]
-    speed2 = body["vx"] ** 2 + body["vy"] ** 2 + vz**2
-    moving = speed2 > 0
-    m = float(np.median(2.0 * body["ke_trans"][moving] / speed2[moving]))
+    m = body_mass(body)
     touching = np.nonzero(z - radius <= surface + 1e-12)[0]
     if len(touching) == 0:
         raise SystemExit(f"von_karman.py: {run_dir}: the sphere never reaches the surface z = {surface}")

@@ -17,6 +17,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
 import validation_common as vc  # noqa: E402
+import von_karman  # noqa: E402
 
 HEIGHTS = (3.0e-3, 1.6e-3, 0.8e-3, 0.0)  # the bottom's height above the surface [m]
 
@@ -25,9 +26,7 @@ def approach(run_dir, radius, surface, g):
     """Bottom height, force / weight and speed of a run's sphere, and its speed lost by contact."""
     body = vc.read_bodies(run_dir)[0]
     z, vz, fz = body["z"], body["vz"], body["fz"]
-    speed2 = body["vx"] ** 2 + body["vy"] ** 2 + vz**2
-    moving = speed2 > 0
-    m = float(np.median(2.0 * body["ke_trans"][moving] / speed2[moving]))
+    m = von_karman.body_mass(body)
     height = z - radius - surface
     if height[-1] > 0.0:
         raise SystemExit(f"approach.py: {run_dir}: the sphere does not reach the surface z = {surface}")
