@@ -1,12 +1,15 @@
 """The tank-size check: the same case in tanks of different sizes, against the largest.
 
-    tank_check.py RUN[:label] ... REFERENCE[:label]
+    tank_check.py RUN[:label] ... REFERENCE[:label] [--spread RUN RUN ...]
 
 Each RUN is a finished run folder or a kept case (scripts/keep_histories.py); the last one is the
 reference (the largest tank). Prints, as Markdown, the reference's penetration and vertical speed at
 fixed times and each other tank's difference from it, then the impact's numbers and the seal.
-README ("The tank") compares these differences with the resolution's spread.
+--spread adds the resolution's spread at the same times: (max - min) / mean |value| over the given
+runs (the same case at several resolutions), the yardstick README ("The tank") holds the
+differences to.
 """
+import argparse
 import os
 import sys
 
@@ -21,12 +24,17 @@ def row(cells):
 
 
 def main():
-    if len(sys.argv) < 3:
-        raise SystemExit(__doc__)
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("runs", nargs="+", help="RUN_DIR[:label], the largest tank last")
+    ap.add_argument("--spread", nargs="+", default=[], help="the same case at several resolutions")
+    args = ap.parse_args()
+    if len(args.runs) < 2:
+        ap.error("give at least two tanks")
     runs = []
-    for spec in sys.argv[1:]:
+    for spec in args.runs:
         d, _, label = spec.partition(":")
         runs.append((label or os.path.basename(os.path.normpath(d)), *we.analyse(d)))
+    spread = [we.analyse(d)[0] for d in args.spread]
     ref_label, ref, ref_m = runs[-1]
     end = min(h["time"][-1] for _, h, _ in runs)
     ts = [t for t in TIMES if t <= end + 1e-9]
@@ -40,6 +48,12 @@ def main():
         for label, h, _ in runs[:-1]:
             v = [we.at(t, h["time"], h[q]) for t in ts]
             print(row([f"{label}, difference"] + [f"{(abs(a) - abs(b)) / abs(b) * 100:+.1f} %" for a, b in zip(v, r)]))
+        if spread:
+            cells = []
+            for t in ts:
+                v = [abs(we.at(t, h["time"], h[q])) for h in spread]
+                cells.append(f"{(max(v) - min(v)) / (sum(v) / len(v)) * 100:.1f} %")
+            print(row([f"resolution's spread, {name}"] + cells))
     print()
     print(row(["tank", "peak p [kPa]", "p 1 ms [kPa]", "p 5 ms [kPa]", "seal [ms]", "seal depth [D]", "type", "steps' time [s]"]))
     print(row(["---"] * 8))
