@@ -1,9 +1,10 @@
 <!-- The paper's water-entry study (paper.study.xml) in the tank 12 D wide and 10 D deep of
      tank_wide.xml: the tank-size check (README, "The tank") found that the base tank (8 D x 8 D)
      slows the entry from 20 ms on by more than the resolution changes it, and that this tank is
-     within 0.5 % of one 16 D x 12 D in penetration up to 100 ms. The dense cases keep their deeper
-     water (18 D here, 16 D in their scene files). Each case has 1.9 times the base scene's particles:
-     about 28 core-hours in all on this machine, so run it over several sittings; it resumes:
+     within 0.4 % of one 16 D x 12 D in penetration up to 100 ms. The dense cases keep their deeper
+     water (18 D here, 16 D in their scene files). Each case has 1.9 times the base scene's particles
+     (the dense ones 1.65 times their deeper base tank's): about 22 core-hours for the nine cases
+     besides the circle on this machine, so run it over several sittings; it resumes:
        /usr/bin/python3 scripts/study.py examples/cylinder_entry/paper_wide.study.xml
                         keep examples/cylinder_entry/results/D40_wide
      (keep with its two leading dashes). The circle here is the same run as convergence.study.xml's
