@@ -39,6 +39,16 @@ def require_columns(archive, columns):
                          "the study's summary changed; keep the cases in a new folder")
 
 
+def write_summary(archive, columns, rows):
+    """ARCHIVE/summary.csv with ROWS, replaced whole (a partly written file is never left)."""
+    tmp = os.path.join(archive, "summary.csv.tmp")
+    with open(tmp, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(columns))
+        w.writeheader()
+        w.writerows(rows)
+    os.replace(tmp, os.path.join(archive, "summary.csv"))
+
+
 def keep(study_dir, cases, archive):
     columns, rows = read_summary(os.path.join(study_dir, "summary.csv"))
     if not rows:
@@ -78,12 +88,7 @@ def keep_case(case_dir, row, columns, archive):
         kept[names.index(name)] = row  # in its place: the archive keeps the study's order
     else:
         kept.append(row)
-    tmp = os.path.join(archive, "summary.csv.tmp")
-    with open(tmp, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(columns))
-        w.writeheader()
-        w.writerows(kept)
-    os.replace(tmp, os.path.join(archive, "summary.csv"))
+    write_summary(archive, columns, kept)
     print(f"kept {name} in {target}; summary: {os.path.join(archive, 'summary.csv')} ({len(kept)} cases)")
 
 

@@ -51,7 +51,6 @@ import threading
 import time
 import xml.etree.ElementTree as ET
 
-import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import validation_common as vc  # noqa: E402
@@ -280,23 +279,34 @@ class Case:
         return True
 
 
+def measured_fields(case_dir):
+    """scripts/water_entry.py's measurements of a finished case as summary.csv's columns, and its
+    (histories, measurements)."""
+    h, m = water_entry.analyse(case_dir)
+    fields = dict(m)
+    for k, v in m["phases"].items():
+        fields["t_" + k.replace("-", "_").replace(" ", "_")] = v
+    return {k: v for k, v in fields.items() if k in SUMMARY_COLUMNS}, (h, m)
+
+
+def as_written(row):
+    """A summary row's values as summary.csv holds them (floats to 6 digits)."""
+    return {k: (f"{v:.6g}" if isinstance(v, float) else str(v)) for k, v in row.items()}
+
+
 def summary_row(c):
-    """A case's row of summary.csv (floats to 6 digits, as written) and, when it finished ok and its
-    output could be analysed, scripts/water_entry.py's (histories, measurements)."""
+    """A case's row of summary.csv (as written) and, when it finished ok and its output could be
+    analysed, scripts/water_entry.py's (histories, measurements)."""
     row = {"case": c.name, "status": c.status, "error": c.error, "run_time_s": c.wall_s,
            "fallback_steps": c.fallback_steps}
     analysed = None
     if c.status == "ok":
         try:
-            h, m = water_entry.analyse(c.dir)
-            rows_m = dict(m)
-            for k, v in m["phases"].items():
-                rows_m["t_" + k.replace("-", "_").replace(" ", "_")] = v
-            row.update({k: v for k, v in rows_m.items() if k in SUMMARY_COLUMNS})
-            analysed = (h, m)
+            fields, analysed = measured_fields(c.dir)
+            row.update(fields)
         except Exception as e:  # a broken output is reported like a failed run
             row.update(status="failed", error=f"analysis: {e}")
-    return {k: (f"{v:.6g}" if isinstance(v, float) else str(v)) for k, v in row.items()}, analysed
+    return as_written(row), analysed
 
 
 def run_cases(cases, jobs, cores, threads_per_case=0, ranks=1, on_finished=None, stall_s=60.0 * STALL_MINUTES):

@@ -9,9 +9,13 @@ Conventions: the undisturbed surface is Output/Cavity/Surface Level; t = 0 is fi
 body starts touching the surface); penetration = how far the body has moved down since then.
 
 Seal (cavity.csv, core/Cavity.hpp): the first measurement at which the body, after its cavity
-opened, no longer touches the atmosphere and stays off it in at least SEAL_PERSISTENCE of the
-measurements of the next SEAL_WINDOW seconds: the cavity walls have met (spray crossing the cavity
-bridges it for a measurement or two and opens again; that is not a seal). Its point is the highest
+opened, no longer touches the atmosphere and stays off it for the next SEAL_HOLD seconds, except
+for reopenings seen in a single measurement: the cavity walls have met and held. Spray crossing the
+cavity bridges it for a measurement or two and opens again, and a neck that pinched can break open
+again (ar0.5 in the 12 D x 10 D tank: closed for 3.7 ms from 71.9 ms, then open but for one
+measurement until it closed for good at 78.6 ms); neither is a seal. SEAL_HOLD is longer than any
+pinch that broke open in the study, and far shorter than a body takes to come back up to the
+surface after its seal (rho500, the slowest, floats up for over 100 ms). Its point is the highest
 cell of the air bubble the body carries down, or the body's top where no bubble is left (the walls
 met on the body); its depth is measured below the undisturbed surface (negative: above it).
 
@@ -37,7 +41,7 @@ Phases (times, s; NaN where not found), in the order of the paper's figure 2:
               paper's fluid-KE minimum, d-e);
   seal        above (e);
   collapse    (not the paper's) the first time after the seal that the bubble the body carries down is
-              gone, and stays gone as the seal does (SEAL_WINDOW, SEAL_PERSISTENCE). With no air in
+              gone, and stays gone in GONE_PERSISTENCE of the measurements of the next GONE_WINDOW. With no air in
               the model its walls meet at once: the water loses the kinetic energy of their approach
               in a few steps, and the pressure pulse reaches the body (collapse_peak: the largest
               probe pressure within COLLAPSE_WINDOW of it);
@@ -56,7 +60,8 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import validation_common as vc  # noqa: E402
 
-SEAL_WINDOW, SEAL_PERSISTENCE = 0.003, 0.8
+SEAL_HOLD = 0.010  # s: how long the walls must stay met for a seal (above)
+GONE_WINDOW, GONE_PERSISTENCE = 0.003, 0.8  # the bubble's collapse (above)
 COLLAPSE_WINDOW = 0.001  # s: the collapse's pressure pulse is looked for this far either side of it
 SEPARATION_FRACTION = 0.05
 FIXED_TIMES = (0.005, 0.01, 0.02, 0.04)  # s: penetration and velocity reported at these
@@ -147,9 +152,26 @@ def entry_peak(t, p, ts):
     return float(p[i]), float(t[i])
 
 
+def seal_index(cav):
+    """The cavity measurement (index into cav's columns) of the seal, as the module's docstring
+    defines it; None where the body's cavity has not sealed for good before the end."""
+    time = cav["time"]
+    off = cav["connected"] < 0.5
+    opened = np.maximum.accumulate(~off)  # the body has touched the atmosphere below the surface
+    # A reopening seen in a single measurement: on with both neighbours off.
+    single = ~off & np.r_[False, off[:-1]] & np.r_[off[1:], False]
+    for i in np.where(off & opened & (time > 0))[0]:
+        if time[i] + SEAL_HOLD > time[-1]:
+            return None
+        hold = (time >= time[i]) & (time <= time[i] + SEAL_HOLD)
+        if np.all(off[hold] | single[hold]):
+            return int(i)
+    return None
+
+
 def collapse_time(cav, ts):
     """The first cavity measurement after the seal at TS from which the body's bubble (cavity.csv
-    attached_volume) stays gone in SEAL_PERSISTENCE of the next SEAL_WINDOW; NaN if it lasts, or if
+    attached_volume) stays gone in GONE_PERSISTENCE of the next GONE_WINDOW; NaN if it lasts, or if
     there was none (the walls met on the body)."""
     if not np.isfinite(ts):
         return float("nan")
@@ -159,8 +181,8 @@ def collapse_time(cav, ts):
         return float("nan")
     gone = bubble <= 0
     for i in after[gone[after]]:
-        window = (time >= time[i]) & (time <= time[i] + SEAL_WINDOW)
-        if time[i] + SEAL_WINDOW <= time[-1] and gone[window].mean() >= SEAL_PERSISTENCE:
+        window = (time >= time[i]) & (time <= time[i] + GONE_WINDOW)
+        if time[i] + GONE_WINDOW <= time[-1] and gone[window].mean() >= GONE_PERSISTENCE:
             return float(time[i])
     return float("nan")
 
@@ -216,17 +238,8 @@ def analyse(out_dir):
 
     # Seal: the body detached from the atmosphere with an air bubble on it.
     area = s["measure"]
-    off = cav["connected"] < 0.5
-    opened = np.maximum.accumulate(~off)  # the body has touched the atmosphere below the surface
-    candidate = off & opened & (cav["time"] > 0)
-    sealed = np.zeros_like(candidate)
-    for i in np.where(candidate)[0]:
-        window = (cav["time"] >= cav["time"][i]) & (cav["time"] <= cav["time"][i] + SEAL_WINDOW)
-        if cav["time"][i] + SEAL_WINDOW <= cav["time"][-1] and off[window].mean() >= SEAL_PERSISTENCE:
-            sealed[i] = True
-            break
-    if sealed.any():
-        i = int(np.argmax(sealed))
+    i = seal_index(cav)
+    if i is not None:
         ts = float(cav["time"][i])
         m["seal_time"] = ts
         top = s["surface"] - (at(ts, t, body[up]) + s["semi_axes"][-1])

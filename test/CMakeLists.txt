@@ -322,6 +322,11 @@ endforeach()
 add_test(NAME unit:keep-histories
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/keep_histories_check.py ${PLUNGE_ENTRY_STUDY} ${CMAKE_CURRENT_BINARY_DIR}/keep-histories)
 set_tests_properties(unit:keep-histories PROPERTIES LABELS unit FIXTURES_REQUIRED entry_study)
+# scripts/reanalyse_kept.py measures a kept case again (ar0.5 of the 12 D x 10 D study, whose pinch broke
+# open) and keeps what came from its run; a case that is not ok is refused with nothing written.
+add_test(NAME unit:reanalyse-kept
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reanalyse_kept_check.py ${CMAKE_CURRENT_BINARY_DIR}/reanalyse-kept)
+set_tests_properties(unit:reanalyse-kept PROPERTIES LABELS unit)
 # examples/cylinder_entry/compare.py decides the statements that read only the summary rows for a case
 # kept without its histories, and skips, naming it, those that read them; orders cases only beyond the
 # resolution's spread (equal penetrations UNRESOLVED, 2 % apart DISAGREE; the density statement's

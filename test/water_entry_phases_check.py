@@ -1,5 +1,7 @@
 #!/usr/bin/python3
-"""scripts/water_entry.py's bubble collapse and entry peak on made-up histories: the collapse is the
+"""scripts/water_entry.py's seal, bubble collapse and entry peak on made-up histories: the seal is
+the first closure of the opened cavity that holds for SEAL_HOLD with no reopening longer than one
+measurement (spray bridging it, or a pinch that breaks open again, is not); the collapse is the
 first measurement after the seal from which the body's bubble stays gone (a bubble that vanishes for
 one measurement is not collapsed), none where the walls met on the body or there was no seal; the
 entry's peak is the largest probe pressure before the seal, not the collapse's pulse after it.
@@ -23,7 +25,39 @@ def cavity(gone_from, flicker=None, at_seal=1e-5):
     return {"time": time, "attached_volume": bubble}
 
 
+def connected(*closed):
+    """The body's contact with the atmosphere: open from 1 ms, closed over each (from, to) in s."""
+    on = time >= 0.001
+    for a, b in closed:
+        on[(time >= a - dt / 2) & (time < b - dt / 2)] = False
+    return {"time": time, "connected": on.astype(float)}
+
+
+def seal_at(*closed):
+    i = water_entry.seal_index(connected(*closed))
+    return None if i is None else float(time[i])
+
+
+def near(t, expected):
+    return t is not None and abs(t - expected) < dt / 2
+
+
 checks = []
+hold = water_entry.SEAL_HOLD
+checks.append(("closed from 20 ms on: the seal at 20 ms", near(seal_at((0.02, 1.0)), 0.02), seal_at((0.02, 1.0))))
+t = seal_at((0.01, 0.01 + 2 * dt), (0.02, 1.0))
+checks.append(("spray bridging it for two measurements at 10 ms is not a seal", near(t, 0.02), t))
+t = seal_at((0.005, 0.005 + 0.4 * hold), (0.005 + 0.4 * hold + 2 * dt, 1.0))
+checks.append(("a pinch that breaks open for two measurements is not; the closure after it is",
+               near(t, 0.005 + 0.4 * hold + 2 * dt), t))
+t = seal_at((0.005, 0.005 + 0.4 * hold), (0.005 + 0.4 * hold + dt, 1.0))
+checks.append(("a reopening seen in one measurement does not undo the seal", near(t, 0.005), t))
+t = seal_at((0.05 - 0.5 * hold, 1.0))
+checks.append(("closed within SEAL_HOLD of the end: not yet known", t is None, t))
+closed_first = connected((0.02, 1.0))
+closed_first["connected"][:] = 0.0
+i = water_entry.seal_index(closed_first)
+checks.append(("never open to the atmosphere: no seal", i is None, i))
 ts = 0.01
 tc = water_entry.collapse_time(cavity(0.03, flicker=0.02), ts)
 checks.append(("a one-measurement gap at 20 ms is not the collapse; gone from 30 ms is", abs(tc - 0.03) < dt / 2, tc))
@@ -32,7 +66,7 @@ checks.append(("no bubble at the seal: no collapse", np.isnan(tc), tc))
 tc = water_entry.collapse_time(cavity(0.03), float("nan"))
 checks.append(("no seal: no collapse", np.isnan(tc), tc))
 tc = water_entry.collapse_time(cavity(0.0485), ts)
-checks.append(("gone within SEAL_WINDOW of the end: not yet known", np.isnan(tc), tc))
+checks.append(("gone within GONE_WINDOW of the end: not yet known", np.isnan(tc), tc))
 p = np.where(time < 2 * dt, 4e4, 1e3)
 p[np.argmin(abs(time - 0.03))] = 9e4  # the collapse's pulse
 peak, tp = water_entry.entry_peak(time, p, ts)
