@@ -51,7 +51,6 @@ import threading
 import time
 import xml.etree.ElementTree as ET
 
-
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import validation_common as vc  # noqa: E402
 import keep_histories  # noqa: E402

@@ -41,10 +41,10 @@ Phases (times, s; NaN where not found), in the order of the paper's figure 2:
               paper's fluid-KE minimum, d-e);
   seal        above (e);
   collapse    (not the paper's) the first time after the seal that the bubble the body carries down is
-              gone, and stays gone in GONE_PERSISTENCE of the measurements of the next GONE_WINDOW. With no air in
-              the model its walls meet at once: the water loses the kinetic energy of their approach
-              in a few steps, and the pressure pulse reaches the body (collapse_peak: the largest
-              probe pressure within COLLAPSE_WINDOW of it);
+              gone, and stays gone in GONE_PERSISTENCE of the measurements of the next GONE_WINDOW.
+              With no air in the model its walls meet at once: the water loses the kinetic energy of
+              their approach in a few steps, and the pressure pulse reaches the body (collapse_peak:
+              the largest probe pressure within COLLAPSE_WINDOW of it);
   post-seal jet  after the seal, the highest axis level (cavity.csv axis_level: the top of the water
               on the body's axis, above the sealed bubble), where it is above the surface; else the
               highest fluid within a body radius of the axis (runs without axis_level) (f).
