@@ -39,6 +39,12 @@ def require_columns(archive, columns):
                          "the study's summary changed; keep the cases in a new folder")
 
 
+def has_histories(case_dir):
+    """Whether CASE_DIR holds a case's histories, plain (a run folder) or gzipped (kept here): a
+    summary row kept without them can be tabled but not analysed."""
+    return any(os.path.exists(os.path.join(case_dir, f)) for f in ("bodies.csv", "bodies.csv.gz"))
+
+
 def write_summary(archive, columns, rows):
     """ARCHIVE/summary.csv with ROWS, replaced whole (a partly written file is never left)."""
     tmp = os.path.join(archive, "summary.csv.tmp")

@@ -28,8 +28,8 @@ def reanalyse(archive, cases=None):
     problems = [f"{c}: not in {archive}/summary.csv" for c in cases if c not in by_name]
     problems += [f"{c}: status '{by_name[c]['status']}', not ok" for c in cases
                  if c in by_name and by_name[c]["status"] != "ok"]
-    problems += [f"{c}: no bodies.csv(.gz) in {archive}/cases/{c}" for c in cases if c in by_name and not any(
-        os.path.exists(os.path.join(archive, "cases", c, f)) for f in ("bodies.csv", "bodies.csv.gz"))]
+    problems += [f"{c}: no bodies.csv(.gz) in {archive}/cases/{c}" for c in cases
+                 if c in by_name and not keep_histories.has_histories(os.path.join(archive, "cases", c))]
     if problems:
         raise SystemExit("reanalyse_kept.py: nothing written:\n  " + "\n  ".join(problems))
     changed = 0

@@ -20,6 +20,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "..")
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import keep_histories  # noqa: E402
 import water_entry  # noqa: E402
 
 source = os.path.join(ROOT, "examples", "cylinder_entry", "results", "D40_wide")
@@ -33,13 +34,6 @@ row = dict(kept[0], seal_time="0.0719291", penetration_20ms="1", run_time_s="123
 pending = dict({k: "" for k in columns}, case="rho500", status="pending")
 
 
-def write(rows):
-    with open(os.path.join(work, "summary.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=columns)
-        w.writeheader()
-        w.writerows(rows)
-
-
 def read():
     with open(os.path.join(work, "summary.csv"), newline="") as f:
         return {r["case"]: r for r in csv.DictReader(f)}
@@ -51,7 +45,7 @@ def run(*cases):
 
 
 checks = []
-write([row, pending])
+keep_histories.write_summary(work, columns, [row, pending])
 p = run("rho500")
 checks.append(("a pending case is refused, nothing written", p.returncode != 0 and read()["ar0.5"] == row,
                p.stderr.strip().splitlines()[-1:]))

@@ -19,6 +19,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+import keep_histories  # noqa: E402
 import water_entry  # noqa: E402
 
 SHAPES = ["ar0.5", "ar0.8", "circle", "ar1.2", "ar1.5"]
@@ -60,7 +61,7 @@ def main():
         case = os.path.join(a.study_dir, "cases", name)
         # A summary row without its histories (a case whose run folder was not kept,
         # scripts/keep_histories.py) is in the table but in no statement.
-        if r["status"] == "ok" and any(os.path.exists(os.path.join(case, f)) for f in ("bodies.csv", "bodies.csv.gz")):
+        if r["status"] == "ok" and keep_histories.has_histories(case):
             runs[name] = water_entry.analyse(case)
     lines = []
 
