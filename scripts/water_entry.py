@@ -45,9 +45,15 @@ Phases (times, s; NaN where not found), in the order of the paper's figure 2:
               With no air in the model its walls meet at once: the water loses the kinetic energy of
               their approach in a few steps, and the pressure pulse reaches the body (collapse_peak:
               the largest probe pressure within COLLAPSE_WINDOW of it);
-  post-seal jet  after the seal, the highest axis level (cavity.csv axis_level: the top of the water
-              on the body's axis, above the sealed bubble), where it is above the surface; else the
-              highest fluid within a body radius of the axis (runs without axis_level) (f).
+  post-seal jet  the central jet emerges (the paper's figure 1f): after the seal, the first time the
+              axis level (cavity.csv axis_level: the top of the water on the body's axis, above the
+              sealed bubble) averaged over JET_WINDOW rises above the undisturbed surface. The level
+              is a column a few particles wide: from one measurement to the next it jumps by 2-8
+              spacings, so its single highest value (the phase until 2026-12-21) is noise, and it
+              came in the run's last 25 ms in every case. post_seal_jet_height is the highest averaged level
+              after the seal: the jet still rises at 0.25 s in most cases, so it is the run's, a lower
+              bound. Runs without axis_level: the time of the highest fluid within a body radius of
+              the axis after the seal.
 """
 import argparse
 import math
@@ -64,6 +70,7 @@ SEAL_HOLD = 0.010  # s: how long the walls must stay met for a seal (above)
 GONE_WINDOW, GONE_PERSISTENCE = 0.003, 0.8  # the bubble's collapse (above)
 COLLAPSE_WINDOW = 0.001  # s: the collapse's pressure pulse is looked for this far either side of it
 SEPARATION_FRACTION = 0.05
+JET_WINDOW = 0.005  # s: the axis level averaged over this for the post-seal jet (above)
 FIXED_TIMES = (0.005, 0.01, 0.02, 0.04)  # s: penetration and velocity reported at these
 
 
@@ -167,6 +174,17 @@ def seal_index(cav):
         if np.all(off[hold] | single[hold]):
             return int(i)
     return None
+
+
+def post_seal_jet(times, level, ts):
+    """(time, height) of the post-seal jet (above): the first time after the seal ts that the axis
+    level above the surface, averaged over JET_WINDOW, is above it, and the highest such average
+    after the seal; NaNs where it never rises above the surface."""
+    seen = (times > ts) & np.isfinite(level)
+    mean = time_mean(level[seen], times[seen], JET_WINDOW)
+    if not (mean > 0).any():
+        return float("nan"), float("nan")
+    return float(times[seen][np.argmax(mean > 0)]), float(mean.max())
 
 
 def collapse_time(cav, ts):
@@ -287,11 +305,9 @@ def analyse(out_dir):
     if np.isfinite(ts) and (cav["time"] > ts).any():
         after = cav["time"] > ts
         level = cav.get("axis_level")
-        if level is not None and np.nanmax(np.where(after, level, np.nan), initial=-np.inf) > 0:
-            i = int(np.nanargmax(np.where(after, level, np.nan)))
-            phases["post-seal jet"] = float(cav["time"][i])
-            m["post_seal_jet_height"] = float(level[i])
-        elif level is None:
+        if level is not None:
+            phases["post-seal jet"], m["post_seal_jet_height"] = post_seal_jet(cav["time"], level, ts)
+        else:
             phases["post-seal jet"] = float(cav["time"][after][np.argmax(cav["jet"][after])])
     m["phases"] = phases
     return h, m

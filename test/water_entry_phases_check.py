@@ -4,7 +4,9 @@ the first closure of the opened cavity that holds for SEAL_HOLD with no reopenin
 measurement (spray bridging it, or a pinch that breaks open again, is not); the collapse is the
 first measurement after the seal from which the body's bubble stays gone (a bubble that vanishes for
 one measurement is not collapsed), none where the walls met on the body or there was no seal; the
-entry's peak is the largest probe pressure before the seal, not the collapse's pulse after it.
+entry's peak is the largest probe pressure before the seal, not the collapse's pulse after it; the
+post-seal jet emerges where the axis level's JET_WINDOW average rises through the surface, not
+where a single measurement pokes above it, and never before the seal.
 Exit status 0 when all hold."""
 import os
 import sys
@@ -73,6 +75,18 @@ peak, tp = water_entry.entry_peak(time, p, ts)
 checks.append(("the entry's peak is the impact's, before the seal", peak == 4e4 and tp == 0.0, (peak, tp)))
 peak, tp = water_entry.entry_peak(time, p, float("nan"))
 checks.append(("with no seal, the largest of all", peak == 9e4, (peak, tp)))
+rise = np.where(time < 0.03, -0.01, -0.01 + (time - 0.03) * 1.0)  # through the surface at 40 ms
+noise = 0.004 * np.where(np.arange(len(time)) % 2 == 0, 1.0, -1.0)  # 2-7 spacings' jumps, dx = 1 mm
+level = rise + noise
+level[np.argmin(abs(time - 0.035))] = 0.02  # one measurement above the surface
+level[time < ts] = 0.03  # before the seal: not the jet
+tj, height = water_entry.post_seal_jet(time, level, ts)
+checks.append(("the jet emerges where the averaged level crosses the surface (40 ms), not at 35 ms",
+               abs(tj - 0.04) < 2 * dt, tj))
+checks.append(("the jet's height is the averaged level's highest: at the end, 0.0099 m less a quarter window's rise",
+               abs(height - (0.0099 - 0.25 * water_entry.JET_WINDOW)) < 2e-4, height))
+tj, height = water_entry.post_seal_jet(time, np.where(time < ts, 0.03, -0.01 + noise), ts)
+checks.append(("a level that stays below the surface after the seal: no jet", np.isnan(tj) and np.isnan(height), tj))
 ok = True
 for text, good, value in checks:
     print(f"{'ok    ' if good else 'FAILED'} {text}: {value}")

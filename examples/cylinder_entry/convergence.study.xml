@@ -27,7 +27,6 @@
       <Parameter name="Scene" type="string" value="tank_wider.xml"/>
       <ParameterList name="Sets">
         <Parameter name="spacing" type="string" value="Geometry/Particle Spacing=0.00127"/>
-        <Parameter name="end" type="string" value="Time Stepping/End Time=0.15"/>
       </ParameterList>
     </ParameterList>
   </ParameterList>
