@@ -386,11 +386,8 @@ def comparison_plots(results, fig_dir, groups):
         plt.close(fig)
         files.append(path)
     for name, (h, m) in results.items():
-        fig, ax = plt.subplots(figsize=(8, 5))
-        water_entry.plot_energy(h, m, ax, name)
         path = os.path.join(fig_dir, f"energy_{name}.png")
-        vc.save_figure(fig, path)
-        plt.close(fig)
+        water_entry.energy_figure(h, m, path, name)
         files.append(path)
     return files
 

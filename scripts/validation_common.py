@@ -254,11 +254,13 @@ def finish(fig, png, ok):
     sys.exit(0 if ok else 1)
 
 
-def save_figure(fig, path, dpi=130):
-    """Grid and legend on every axis of FIG, tight layout, saved to PATH (printed)."""
+def save_figure(fig, path, dpi=130, legend=True):
+    """Grid and (unless the caller placed its own) legend on every axis of FIG, tight layout, saved
+    to PATH (printed)."""
     for ax in fig.axes:
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
+        if legend:
+            ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=dpi)
     print(f"plot: {path}")

@@ -233,8 +233,11 @@ def analyse(out_dir):
         "deceleration": (body["f" + up] / mass) / s["g"],  # upward acceleration by the fluid, in g
         "ke_body": body["ke_trans"] + body["ke_rot"],
         "ke_trans": body["ke_trans"],
+        "ke_rot": body["ke_rot"],
+        "pe_body_lost": body["pe"][0] - body["pe"],  # the body's potential energy given up since contact
         "fluid_time": td,
         "ke_fluid": fluid_ke,
+        "pe_fluid_gained": fluid_pe - fluid_pe[0],
         "transferred": transferred,
         "cavity_time": cav["time"],
         "cavity_area": cav["open_volume"],
@@ -318,12 +321,22 @@ PHASE_COLOURS = {"impact": "k", "jets": "tab:orange", "separation": "tab:green",
 
 
 def plot_energy(h, m, ax, title=""):
-    """Body and fluid kinetic energy and the energy transferred, with the phases marked."""
+    """The body's kinetic energy (translation, rotation) and the potential energy it gave up, the
+    fluid's kinetic energy and the potential energy it gained, the energy transferred to the fluid,
+    and what the body gave up that the fluid does not hold (viscosity, the bubble's collapse), with
+    the phases marked."""
     ms = 1e3
-    ax.plot(h["time"] * ms, h["ke_body"], label="body KE (translation + rotation)")
-    ax.plot(h["time"] * ms, h["ke_trans"], "--", label="body KE, translation")
-    ax.plot(h["fluid_time"] * ms, h["ke_fluid"], label="fluid KE")
-    ax.plot(h["fluid_time"] * ms, h["transferred"], ":", label="fluid KE + PE gained")
+    tb, tf = h["time"] * ms, h["fluid_time"] * ms
+    given = h["ke_body"][0] - h["ke_body"] + h["pe_body_lost"]  # what the body has given up
+    ax.plot(tb, h["ke_body"], color="tab:blue", label="body KE (translation + rotation)")
+    ax.plot(tb, h["ke_trans"], "--", color="tab:blue", label="body KE, translation")
+    ax.plot(tb, h["ke_rot"], "-.", color="tab:cyan", label="body KE, rotation")
+    ax.plot(tb, h["pe_body_lost"], "--", color="tab:gray", label="body PE given up")
+    ax.plot(tf, h["ke_fluid"], color="tab:green", label="fluid KE")
+    ax.plot(tf, h["pe_fluid_gained"], "--", color="tab:olive", label="fluid PE gained")
+    ax.plot(tf, h["transferred"], ":", color="tab:red", lw=1.8, label="fluid KE + PE gained (transferred)")
+    ax.plot(tb, given - np.interp(h["time"], h["fluid_time"], h["transferred"]), ":", color="k",
+            label="given up by the body, not in the fluid")
     for name, tp in m["phases"].items():
         if np.isfinite(tp):
             ax.axvline(tp * ms, color=PHASE_COLOURS[name], lw=0.8, alpha=0.7)
@@ -332,7 +345,18 @@ def plot_energy(h, m, ax, title=""):
     ax.set_xlabel("t [ms]")
     ax.set_ylabel("energy [J/m]")
     ax.set_title(title)
-    ax.legend(fontsize=7, loc="center right")
+
+
+def energy_figure(h, m, path, title=""):
+    """plot_energy's figure, its legend beside the axes (clear of the phases' labels), saved to path."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(10.5, 5))
+    plot_energy(h, m, ax, title)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    vc.save_figure(fig, path, legend=False)
+    plt.close(fig)
 
 
 def strip(case_dir, m, path):
@@ -395,12 +419,7 @@ def main():
     for k, v in m["phases"].items():
         print(f"phase {k}: {v * 1e3:.2f} ms")
     if a.plot:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(figsize=(8, 5))
-        plot_energy(h, m, ax, os.path.basename(a.out_dir.rstrip("/")))
-        vc.save_figure(fig, a.plot)
+        energy_figure(h, m, a.plot, os.path.basename(a.out_dir.rstrip("/")))
     if a.strip:
         print(strip(a.out_dir, m, a.strip) or f"{a.out_dir}: no snapshots or phases for a strip")
 
