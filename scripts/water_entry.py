@@ -50,10 +50,10 @@ Phases (times, s; NaN where not found), in the order of the paper's figure 2:
               sealed bubble) averaged over JET_WINDOW rises above the undisturbed surface. The level
               is a column a few particles wide: from one measurement to the next it jumps by 2-8
               spacings, so its single highest value (the phase until 2026-12-21) is noise, and it
-              came in the run's last 25 ms in every case. post_seal_jet_height is the highest averaged level
-              after the seal: the jet still rises at 0.25 s in most cases, so it is the run's, a lower
-              bound. Runs without axis_level: the time of the highest fluid within a body radius of
-              the axis after the seal.
+              came in the run's last 25 ms in every case. post_seal_jet_height is the highest
+              averaged level after the seal: the jet still rises at 0.25 s in most cases, so it is
+              the run's, a lower bound. Runs without axis_level: the time of the highest fluid
+              within a body radius of the axis after the seal.
 """
 import argparse
 import math

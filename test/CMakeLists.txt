@@ -322,13 +322,13 @@ endforeach()
 add_test(NAME unit:keep-histories
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/keep_histories_check.py ${PLUNGE_ENTRY_STUDY} ${CMAKE_CURRENT_BINARY_DIR}/keep-histories)
 set_tests_properties(unit:keep-histories PROPERTIES LABELS unit FIXTURES_REQUIRED entry_study)
-# scripts/reanalyse_kept.py measures a kept case again (ar0.5 of the 12 D x 10 D study, whose pinch broke
-# open) and keeps what came from its run; a case that is not ok is refused with nothing written.
 # Every relative link and image of the tracked Markdown files points to a tracked file (a clean clone
 # shows every figure the READMEs cite); the check first finds a planted broken link.
 add_test(NAME unit:doc-links
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_links_check.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(unit:doc-links PROPERTIES LABELS unit)
+# scripts/reanalyse_kept.py measures a kept case again (ar0.5 of the 12 D x 10 D study, whose pinch broke
+# open) and keeps what came from its run; a case that is not ok is refused with nothing written.
 add_test(NAME unit:reanalyse-kept
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reanalyse_kept_check.py ${CMAKE_CURRENT_BINARY_DIR}/reanalyse-kept)
 set_tests_properties(unit:reanalyse-kept PROPERTIES LABELS unit)
