@@ -159,6 +159,25 @@ def entry_peak(t, p, ts):
     return float(p[i]), float(t[i])
 
 
+REBOUND_WINDOW = (0.0005, 0.003)  # s after contact: where the bottom pressure's rebound is looked for
+NOISE_WINDOW = (0.003, 0.010)  # s: where the noise of its MEAN_WINDOW mean is measured
+
+
+def pressure_rebound(t, p):
+    """The paper's inflection after the impact (figure 4: "a sudden decrease in the slope"; figure 10:
+    it "disappears with imparted spin"), measured as the bottom pressure rising again while it decays:
+    the largest rise of its MEAN_WINDOW mean above the lowest value before it within REBOUND_WINDOW.
+    Returns (rise, its time, the value it rose from, noise): noise is the rms of the MEAN_WINDOW mean
+    about the 1 ms mean within NOISE_WINDOW, the yardstick a rise is read against."""
+    mean = time_mean(p, t, MEAN_WINDOW)
+    w = (t >= REBOUND_WINDOW[0]) & (t <= REBOUND_WINDOW[1])
+    lowest = np.minimum.accumulate(mean[w])
+    i = int(np.argmax(mean[w] - lowest))
+    n = (t >= NOISE_WINDOW[0]) & (t <= NOISE_WINDOW[1])
+    noise = float(np.sqrt(np.mean((mean[n] - time_mean(p, t, 1e-3)[n]) ** 2)))
+    return float(mean[w][i] - lowest[i]), float(t[w][i]), float(lowest[i]), noise
+
+
 def seal_index(cav):
     """The cavity measurement (index into cav's columns) of the seal, as the module's docstring
     defines it; None where the body's cavity has not sealed for good before the end."""

@@ -16,7 +16,10 @@
   statements name their missing cases.
 Then spin157 gets the circle's histories too, and the widest cavity's statement is decided by its
 1 % bands: UNRESOLVED on the same histories; AGREE once the circle's open cavity is made to peak
-early (times a decay after 15 ms), and DISAGREE once spin200's is instead.
+early (times a decay after 15 ms), and DISAGREE once spin200's is instead. Last, the bottom pressures
+are replaced by a made-up decay after the impact: the inflection disappears with spin AGREEs with a
+rebound (600 Pa at 1.2 ms) in the circle's only, DISAGREEs with one in spin200's too, and is
+UNRESOLVED with none in the circle's.
 Usage: entry_compare_check.py KEPT_ARCHIVE WORK_DIR. Exit status 0 when all hold.
 """
 import csv
@@ -30,6 +33,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 COMPARE = os.path.join(HERE, "..", "examples", "cylinder_entry", "compare.py")
 WIDEST = "With spin the widest cavity (fluid-KE minimum) comes later (figure 12b)"
+INFLECTION = "The inflection after the impact disappears with spin (figure 10)"
 DENSITY = "Denser cylinders pinch off later and farther from the body (figure 15)"
 
 
@@ -49,6 +53,25 @@ def peak_early(case):
     for r in rows:
         t = float(r["time"])
         r["open_volume"] = repr(float(r["open_volume"]) * (math.exp(-(t - 0.015) / 0.003) if t > 0.015 else 1.0))
+    with gzip.open(path, "wt", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=fields)
+        w.writeheader()
+        w.writerows(rows)
+
+
+def plant_pressure(case, rebound):
+    """The case's bottom pressure (bodies.csv p_probe) made up: a decay from the impact, with a rise
+    of 600 Pa about 1.2 ms where rebound is True."""
+    path = os.path.join(case, "bodies.csv.gz")
+    with gzip.open(path, "rt", newline="") as f:
+        reader = csv.DictReader(f)
+        fields, rows = reader.fieldnames, list(reader)
+    for r in rows:
+        t = float(r["time"])
+        p = 4e4 * math.exp(-t / 1.5e-4) + 3e3 * max(0.0, 1.0 - t / 0.01)
+        if rebound:
+            p += 600.0 * math.exp(-((t - 1.2e-3) / 1.5e-4) ** 2)
+        r["p_probe"] = repr(p)
     with gzip.open(path, "wt", newline="") as f:
         w = csv.DictWriter(f, fieldnames=fields)
         w.writeheader()
@@ -133,6 +156,15 @@ def main():
             peak_early(os.path.join(work, "cases", early))
         got = verdicts(work)[1].get(WIDEST)
         print(f"{'ok  ' if got == expected else 'FAIL'}  widest cavity, {step}: {got} (expected {expected})")
+        ok = ok and got == expected
+    # The inflection after the impact, by the bottom pressure's rebound.
+    for step, with_rebound, expected in (("in the circle only", ("circle",), "AGREE"),
+                                         ("in spin200 too", ("circle", "spin200"), "DISAGREE"),
+                                         ("in none", (), "UNRESOLVED")):
+        for name in ("circle", "spin157", "spin200"):
+            plant_pressure(os.path.join(work, "cases", name), name in with_rebound)
+        got = verdicts(work)[1].get(INFLECTION)
+        print(f"{'ok  ' if got == expected else 'FAIL'}  inflection, a rebound {step}: {got} (expected {expected})")
         ok = ok and got == expected
     print("entry compare check: " + ("PASS" if ok else "FAIL"))
     return 0 if ok else 1

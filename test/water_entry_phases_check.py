@@ -6,7 +6,9 @@ first measurement after the seal from which the body's bubble stays gone (a bubb
 one measurement is not collapsed), none where the walls met on the body or there was no seal; the
 entry's peak is the largest probe pressure before the seal, not the collapse's pulse after it; the
 post-seal jet emerges where the axis level's JET_WINDOW average rises through the surface, not
-where a single measurement pokes above it, and never before the seal.
+where a single measurement pokes above it, and never before the seal; the bottom pressure's rebound
+after the impact (the paper's inflection) is found where a made-up decay rises again, at its size,
+and a noisy decay without one rises by less than three times its noise.
 Exit status 0 when all hold."""
 import os
 import sys
@@ -87,6 +89,17 @@ checks.append(("the jet's height is the averaged level's highest: at the end, 0.
                abs(height - (0.0099 - 0.25 * water_entry.JET_WINDOW)) < 2e-4, height))
 tj, height = water_entry.post_seal_jet(time, np.where(time < ts, 0.03, -0.01 + noise), ts)
 checks.append(("a level that stays below the surface after the seal: no jet", np.isnan(tj) and np.isnan(height), tj))
+tp = np.arange(0.0, 0.006, 1e-5)  # steps of 10 us, as at D/40
+rng = np.random.default_rng(7)
+# The circle's at D/40: the impact's peak decays, then about 1 kPa/ms at 1-3 ms, with a noise of about
+# 30 Pa in the 0.2 ms mean.
+decay = 4e4 * np.exp(-tp / 1.5e-4) + 6e3 * np.exp(-tp / 2.5e-3) + rng.normal(0.0, 130.0, len(tp))
+bump = 800.0 * np.exp(-((tp - 1.5e-3) / 1e-4) ** 2)
+rise, t_rise, _, noise = water_entry.pressure_rebound(tp, decay + bump)
+checks.append(("an 800 Pa rebound at 1.5 ms on a noisy decay: found there, over 3 x noise",
+               abs(t_rise - 1.5e-3) < 3e-4 and 3 * noise < rise < 800.0, (rise, t_rise, noise)))
+rise, t_rise, _, noise = water_entry.pressure_rebound(tp, decay)
+checks.append(("the same decay without it: no rise above 3 x noise", rise < 3 * noise, (rise, noise)))
 ok = True
 for text, good, value in checks:
     print(f"{'ok    ' if good else 'FAILED'} {text}: {value}")

@@ -35,6 +35,11 @@ RELATIVE_SPREAD = {"peak_pressure": 0.026, "penetration_20ms": 0.007, "seal_time
 # The seal point moves along the closing neck above the body: 0.60, 0.82 and 0.07 D above it at the
 # three resolutions, so its spread is in D.
 SEAL_TO_BODY_SPREAD_D = 0.75
+# The inflection after the impact (water_entry.pressure_rebound): the bottom pressure rises again by
+# more than this many times its noise. On the decay after the impact (about 1 kPa/ms at 1-3 ms
+# against a noise of 20-50 Pa in the 0.2 ms mean at D/40) noise alone rises by under 1 x (the spinning
+# cases: 0.0-0.1 x; test/water_entry_phases_check.py, 40 noise samples).
+REBOUND_NOISE = 3.0
 
 
 def rising(values, relative=0.0, absolute=0.0):
@@ -107,6 +112,25 @@ def main():
             f"the vertical forces' spread is {force_spread(0.001):.2f} at 1 ms and {force_spread(0.007):.2f} at 7 ms")
     statement("The bottom pressures of all shapes merge near 7 ms (figure 4)", SHAPES, merge, histories=True)
 
+    def rebound(name):
+        h = runs[name][0]
+        return water_entry.pressure_rebound(h["time"], h["p_probe"])
+
+    def rebound_text(cases):
+        parts = []
+        for c in cases:
+            rise, t, base, noise = rebound(c)
+            parts.append(f"{c} {rise:.0f} Pa at {t * 1e3:.2f} ms ({rise / base:.1%} of it, {rise / noise:.1f} x noise)")
+        return "the bottom pressure's largest rise while it decays, 0.5-3 ms: " + ", ".join(parts)
+
+    def rebound_low_ar():
+        strength = {c: rebound(c)[0] / rebound(c)[2] for c in SHAPES}
+        low, high = [strength[c] for c in ("ar0.5", "ar0.8")], [strength[c] for c in ("ar1.2", "ar1.5")]
+        agree = True if min(low) > max(high) else False if max(low) < min(high) else None
+        return agree, rebound_text(SHAPES)
+    statement("The inflection after the impact is more remarkable for low aspect ratios (figure 4)", SHAPES,
+              rebound_low_ar, histories=True)
+
     spins = ["spin200", "spin157", "circle"]  # the fastest spin first: the numbers below rise along it
 
     def spin_lowers():
@@ -114,6 +138,13 @@ def main():
         return rising(peaks.values(), RELATIVE_SPREAD["peak_pressure"]), "peak bottom pressure: " + ", ".join(
             f"{c} {p / 1e3:.1f} kPa" for c, p in reversed(peaks.items())) + f" (spread {RELATIVE_SPREAD['peak_pressure']:.1%})"
     statement("Spin lowers the impact pressure (figure 10)", spins, spin_lowers)
+
+    def spin_no_rebound():
+        seen = {c: rebound(c)[0] > REBOUND_NOISE * rebound(c)[3] for c in spins}
+        agree = None if not seen["circle"] else not (seen["spin157"] or seen["spin200"])
+        return agree, rebound_text(reversed(spins)) + f" (an inflection: over {REBOUND_NOISE:g} x noise)"
+    statement("The inflection after the impact disappears with spin (figure 10)", spins, spin_no_rebound,
+              histories=True)
 
     def spin_slower():
         pen = {c: float(rows[c]["penetration_20ms"]) / float(rows[c]["D"]) for c in spins}
