@@ -44,38 +44,31 @@ def verdicts(work):
                  if line.split(None, 1)[0] in ("AGREE", "DISAGREE", "UNRESOLVED", "SKIPPED")}
 
 
-def peak_early(case):
-    """The case's open cavity times exp(-(t - 15 ms) / 3 ms) after 15 ms: its largest comes early."""
-    path = os.path.join(case, "cavity.csv.gz")
+def rewrite(path, column, value):
+    """The gzipped CSV history at path with column set to value(t, old value) in every row."""
     with gzip.open(path, "rt", newline="") as f:
         reader = csv.DictReader(f)
         fields, rows = reader.fieldnames, list(reader)
     for r in rows:
-        t = float(r["time"])
-        r["open_volume"] = repr(float(r["open_volume"]) * (math.exp(-(t - 0.015) / 0.003) if t > 0.015 else 1.0))
+        r[column] = repr(value(float(r["time"]), float(r[column])))
     with gzip.open(path, "wt", newline="") as f:
         w = csv.DictWriter(f, fieldnames=fields)
         w.writeheader()
         w.writerows(rows)
+
+
+def peak_early(case):
+    """The case's open cavity times exp(-(t - 15 ms) / 3 ms) after 15 ms: its largest comes early."""
+    rewrite(os.path.join(case, "cavity.csv.gz"), "open_volume",
+            lambda t, v: v * (math.exp(-(t - 0.015) / 0.003) if t > 0.015 else 1.0))
 
 
 def plant_pressure(case, rebound):
     """The case's bottom pressure (bodies.csv p_probe) made up: a decay from the impact, with a rise
     of 600 Pa about 1.2 ms where rebound is True."""
-    path = os.path.join(case, "bodies.csv.gz")
-    with gzip.open(path, "rt", newline="") as f:
-        reader = csv.DictReader(f)
-        fields, rows = reader.fieldnames, list(reader)
-    for r in rows:
-        t = float(r["time"])
-        p = 4e4 * math.exp(-t / 1.5e-4) + 3e3 * max(0.0, 1.0 - t / 0.01)
-        if rebound:
-            p += 600.0 * math.exp(-((t - 1.2e-3) / 1.5e-4) ** 2)
-        r["p_probe"] = repr(p)
-    with gzip.open(path, "wt", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=fields)
-        w.writeheader()
-        w.writerows(rows)
+    rewrite(os.path.join(case, "bodies.csv.gz"), "p_probe",
+            lambda t, _: 4e4 * math.exp(-t / 1.5e-4) + 3e3 * max(0.0, 1.0 - t / 0.01)
+            + (600.0 * math.exp(-((t - 1.2e-3) / 1.5e-4) ** 2) if rebound else 0.0))
 
 
 def main():
