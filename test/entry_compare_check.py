@@ -19,7 +19,9 @@ Then spin157 gets the circle's histories too, and the widest cavity's statement 
 early (times a decay after 15 ms), and DISAGREE once spin200's is instead. Last, the bottom pressures
 are replaced by a made-up decay after the impact: the inflection disappears with spin AGREEs with a
 rebound (600 Pa at 1.2 ms) in the circle's only, DISAGREEs with one in spin200's too, and is
-UNRESOLVED with none in the circle's.
+UNRESOLVED with none in the circle's. And the four ellipses as copies of the circle, their open
+cavity's width scaled: the cavity wider with the aspect ratio AGREEs for widths 0.8, 0.9, 1, 1.1,
+1.2 times the circle's, DISAGREEs with ar1.5's 0.9 times, and is UNRESOLVED with all equal.
 Usage: entry_compare_check.py KEPT_ARCHIVE WORK_DIR. Exit status 0 when all hold.
 """
 import csv
@@ -34,6 +36,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 COMPARE = os.path.join(HERE, "..", "examples", "cylinder_entry", "compare.py")
 WIDEST = "With spin the widest cavity (fluid-KE minimum) comes later (figure 12b)"
 INFLECTION = "The inflection after the impact disappears with spin (figure 10)"
+WIDER = "The cavity becomes wider with the aspect ratio (figures 6-9)"
 DENSITY = "Denser cylinders pinch off later and farther from the body (figure 15)"
 
 
@@ -80,9 +83,9 @@ def main():
         fields, circle = reader.fieldnames, next(r for r in reader if r["case"] == "circle")
     D = float(circle["D"])
 
-    def write_summary(spin200_penetration=1.0, seals=None):
+    def write_summary(spin200_penetration=1.0, seals=None, shapes=False):
         """The circle's row as three spin cases and, with seals = {case: (seal time [s], seal point
-        above the body [D])}, as the density cases."""
+        above the body [D])}, as the density cases; with shapes, as the four ellipses too."""
         with open(os.path.join(work, "summary.csv"), "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=fields)
             w.writeheader()
@@ -96,6 +99,8 @@ def main():
             for name, (t, d) in (seals or {}).items():
                 if name != "circle":
                     w.writerow(dict(circle, case=name, seal_time=repr(t), seal_to_body=repr(d * D)))
+            for name in ("ar0.5", "ar0.8", "ar1.2", "ar1.5") if shapes else ():
+                w.writerow(dict(circle, case=name))
     write_summary()
     for name in ("circle", "spin200"):
         shutil.copytree(os.path.join(kept, "cases", "circle"), os.path.join(work, "cases", name))
@@ -158,6 +163,18 @@ def main():
             plant_pressure(os.path.join(work, "cases", name), name in with_rebound)
         got = verdicts(work)[1].get(INFLECTION)
         print(f"{'ok  ' if got == expected else 'FAIL'}  inflection, a rebound {step}: {got} (expected {expected})")
+        ok = ok and got == expected
+    # The cavity's width against the aspect ratio.
+    write_summary(shapes=True)
+    for step, scales, expected in (("rising", (0.8, 0.9, 1.0, 1.1, 1.2), "AGREE"),
+                                   ("ar1.5 narrower", (0.8, 0.9, 1.0, 1.1, 0.9), "DISAGREE"),
+                                   ("all equal", (1.0,) * 5, "UNRESOLVED")):
+        for name, scale in zip(("ar0.5", "ar0.8", "circle", "ar1.2", "ar1.5"), scales):
+            shutil.rmtree(os.path.join(work, "cases", name), ignore_errors=True)
+            shutil.copytree(os.path.join(kept, "cases", "circle"), os.path.join(work, "cases", name))
+            rewrite(os.path.join(work, "cases", name, "cavity.csv.gz"), "width", lambda t, v: v * scale)
+        got = verdicts(work)[1].get(WIDER)
+        print(f"{'ok  ' if got == expected else 'FAIL'}  cavity width, {step}: {got} (expected {expected})")
         ok = ok and got == expected
     print("entry compare check: " + ("PASS" if ok else "FAIL"))
     return 0 if ok else 1

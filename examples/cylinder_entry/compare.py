@@ -31,7 +31,8 @@ WIDEST_BAND = 0.01
 # Two cases are ordered by a summary number only where they differ by more than what the resolution
 # leaves in it: the circle's spread (max - min) / mean over D/20, D/28 and D/40 on the hexagonal
 # lattice (README.md, the convergence table), none of them moving in one direction with dx.
-RELATIVE_SPREAD = {"peak_pressure": 0.026, "penetration_20ms": 0.007, "seal_time": 0.017}
+RELATIVE_SPREAD = {"peak_pressure": 0.026, "penetration_20ms": 0.007, "seal_time": 0.017,
+                   "cavity_width_20ms": 0.056}  # the open cavity's width, 2 ms mean: 1.500, 1.587, 1.579 D
 # The seal point moves along the closing neck above the body: 0.60, 0.82 and 0.07 D above it at the
 # three resolutions, so its spread is in D.
 SEAL_TO_BODY_SPREAD_D = 0.75
@@ -111,6 +112,17 @@ def main():
             f"{np.ptp(at7) / np.mean(at7):.2f} ({', '.join(f'{c} {p / 1e3:.2f}' for c, p in zip(SHAPES, at7))} kPa); "
             f"the vertical forces' spread is {force_spread(0.001):.2f} at 1 ms and {force_spread(0.007):.2f} at 7 ms")
     statement("The bottom pressures of all shapes merge near 7 ms (figure 4)", SHAPES, merge, histories=True)
+
+    def wider():
+        # The open cavity's widest row at 20 ms (before any seal), averaged over 2 ms as its cells flicker.
+        w = {}
+        for c in SHAPES:
+            h, m = runs[c]
+            w[c] = water_entry.at(0.02, h["cavity_time"], water_entry.time_mean(h["cavity_width"], h["cavity_time"],
+                                                                                 0.002)) / m["D"]
+        return rising(w.values(), RELATIVE_SPREAD["cavity_width_20ms"]), "open cavity's width / D at 20 ms: " + ", ".join(
+            f"{c} {v:.2f}" for c, v in w.items()) + f" (spread {RELATIVE_SPREAD['cavity_width_20ms']:.1%})"
+    statement("The cavity becomes wider with the aspect ratio (figures 6-9)", SHAPES, wider, histories=True)
 
     def rebound(name):
         h = runs[name][0]
