@@ -163,14 +163,14 @@ REBOUND_WINDOW = (0.0005, 0.003)  # s after contact: where the bottom pressure's
 NOISE_WINDOW = (0.003, 0.010)  # s: where the noise of its MEAN_WINDOW mean is measured
 
 
-def pressure_rebound(t, p):
+def pressure_rebound(t, p, window=REBOUND_WINDOW):
     """The paper's inflection after the impact (figure 4: "a sudden decrease in the slope"; figure 10:
     it "disappears with imparted spin"), measured as the bottom pressure rising again while it decays:
-    the largest rise of its MEAN_WINDOW mean above the lowest value before it within REBOUND_WINDOW.
+    the largest rise of its MEAN_WINDOW mean above the lowest value before it within window.
     Returns (rise, its time, the value it rose from, noise): noise is the rms of the MEAN_WINDOW mean
     about the 1 ms mean within NOISE_WINDOW, the yardstick a rise is read against."""
     mean = time_mean(p, t, MEAN_WINDOW)
-    w = (t >= REBOUND_WINDOW[0]) & (t <= REBOUND_WINDOW[1])
+    w = (t >= window[0]) & (t <= window[1])
     lowest = np.minimum.accumulate(mean[w])
     i = int(np.argmax(mean[w] - lowest))
     n = (t >= NOISE_WINDOW[0]) & (t <= NOISE_WINDOW[1])

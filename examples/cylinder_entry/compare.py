@@ -124,24 +124,25 @@ def main():
             f"{c} {v:.2f}" for c, v in w.items()) + f" (spread {RELATIVE_SPREAD['cavity_width_20ms']:.1%})"
     statement("The cavity becomes wider with the aspect ratio (figures 6-9)", SHAPES, wider, histories=True)
 
-    def rebound(name):
+    def rebound(name, window=water_entry.REBOUND_WINDOW):
         h = runs[name][0]
-        return water_entry.pressure_rebound(h["time"], h["p_probe"])
+        return water_entry.pressure_rebound(h["time"], h["p_probe"], window)
 
-    def rebound_text(cases):
+    def rebound_text(cases, window=water_entry.REBOUND_WINDOW):
         parts = []
         for c in cases:
-            rise, t, base, noise = rebound(c)
+            rise, t, base, noise = rebound(c, window)
             parts.append(f"{c} {rise:.0f} Pa at {t * 1e3:.2f} ms ({rise / base:.1%} of it, {rise / noise:.1f} x noise)")
-        return "the bottom pressure's largest rise while it decays, 0.5-3 ms: " + ", ".join(parts)
+        return (f"the bottom pressure's largest rise while it decays, {window[0] * 1e3:g}-{window[1] * 1e3:g} ms: "
+                + ", ".join(parts) + f" (a rebound: over {REBOUND_NOISE:g} x noise)")
 
-    def rebound_low_ar():
-        strength = {c: rebound(c)[0] / rebound(c)[2] for c in SHAPES}
-        low, high = [strength[c] for c in ("ar0.5", "ar0.8")], [strength[c] for c in ("ar1.2", "ar1.5")]
-        agree = True if min(low) > max(high) else False if max(low) < min(high) else None
-        return agree, rebound_text(SHAPES)
-    statement("The inflection after the impact is more remarkable for low aspect ratios (figure 4)", SHAPES,
-              rebound_low_ar, histories=True)
+    def minimum_above_1():
+        # The paper's minimum and slight rise of the bottom pressure before the curves merge (7 ms), for
+        # aspect ratios above 1 only: a rebound over REBOUND_NOISE x noise within 0.5-7 ms.
+        seen = {c: rebound(c, (0.0005, 0.007))[0] > REBOUND_NOISE * rebound(c)[3] for c in SHAPES}
+        return all(seen[c] == (c in ("ar1.2", "ar1.5")) for c in SHAPES), rebound_text(SHAPES, (0.0005, 0.007))
+    statement("The bottom pressure passes a minimum and rises again for aspect ratios above 1 (figure 4)", SHAPES,
+              minimum_above_1, histories=True)
 
     spins = ["spin200", "spin157", "circle"]  # the fastest spin first: the numbers below rise along it
 
@@ -154,7 +155,7 @@ def main():
     def spin_no_rebound():
         seen = {c: rebound(c)[0] > REBOUND_NOISE * rebound(c)[3] for c in spins}
         agree = None if not seen["circle"] else not (seen["spin157"] or seen["spin200"])
-        return agree, rebound_text(reversed(spins)) + f" (an inflection: over {REBOUND_NOISE:g} x noise)"
+        return agree, rebound_text(reversed(spins))
     statement("The inflection after the impact disappears with spin (figure 10)", spins, spin_no_rebound,
               histories=True)
 
