@@ -164,9 +164,10 @@ NOISE_WINDOW = (0.003, 0.010)  # s: where the noise of its MEAN_WINDOW mean is m
 
 
 def pressure_rebound(t, p, window=REBOUND_WINDOW):
-    """The paper's inflection after the impact (figure 4: "a sudden decrease in the slope"; figure 10:
-    it "disappears with imparted spin"), measured as the bottom pressure rising again while it decays:
-    the largest rise of its MEAN_WINDOW mean above the lowest value before it within window.
+    """The bottom pressure rising again while it decays after the impact: the paper's inflection
+    (figure 10: it "disappears with imparted spin") where it overshoots into a rise, and its minimum
+    and slight rise before the curves merge (figure 4). The largest rise of its MEAN_WINDOW mean above
+    the lowest value before it within window; a flattening without a rise is not counted.
     Returns (rise, its time, the value it rose from, noise): noise is the rms of the MEAN_WINDOW mean
     about the 1 ms mean within NOISE_WINDOW, the yardstick a rise is read against."""
     mean = time_mean(p, t, MEAN_WINDOW)
