@@ -21,7 +21,12 @@ are replaced by a made-up decay after the impact: the inflection disappears with
 rebound (600 Pa at 1.2 ms) in the circle's only, DISAGREEs with one in spin200's too, and is
 UNRESOLVED with none in the circle's. And the four ellipses as copies of the circle, their open
 cavity's width scaled: the cavity wider with the aspect ratio AGREEs for widths 0.8, 0.9, 1, 1.1,
-1.2 times the circle's, DISAGREEs with ar1.5's 0.9 times, and is UNRESOLVED with all equal.
+1.2 times the circle's, DISAGREEs with ar1.5's 0.9 times, and is UNRESOLVED with all equal. And
+the fluid's kinetic energy made up as a peak at 5 ms, a minimum at 15 ms and a rise to 25 ms: with
+spin the minimum more pronounced AGREEs where the spinning cases dip deeper (minimum / peak 0.2
+and 0.1 against the circle's 0.3) and DISAGREEs where they dip less; after it the fluid's energy
+approaches the circle's AGREEs where their peaks are lower and their rises the circle's, and
+DISAGREEs where their peaks are the circle's too.
 Usage: entry_compare_check.py KEPT_ARCHIVE WORK_DIR. Exit status 0 when all hold.
 """
 import csv
@@ -32,11 +37,15 @@ import shutil
 import subprocess
 import sys
 
+import numpy as np
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 COMPARE = os.path.join(HERE, "..", "examples", "cylinder_entry", "compare.py")
 WIDEST = "With spin the widest cavity (fluid-KE minimum) comes later (figure 12b)"
 INFLECTION = "The inflection after the impact disappears with spin (figure 10)"
 WIDER = "The cavity becomes wider with the aspect ratio (figures 6-9)"
+DEEPER_DIP = "With spin the fluid's kinetic-energy minimum is more pronounced (figure 12b)"
+CATCHES_UP = "After that minimum the fluid's kinetic energy with spin approaches the circle's (figure 12b)"
 DENSITY = "Denser cylinders pinch off later and farther from the body (figure 15)"
 
 
@@ -176,6 +185,19 @@ def main():
         got = verdicts(work)[1].get(WIDER)
         print(f"{'ok  ' if got == expected else 'FAIL'}  cavity width, {step}: {got} (expected {expected})")
         ok = ok and got == expected
+    # The fluid's kinetic-energy minimum with spin: (peak at 5 ms, minimum at 15 ms, level at 25 ms) in J/m.
+    for step, curves, expected in (
+            ("spin dips deeper", {"circle": (1.0, 0.3, 0.6), "spin157": (1.0, 0.2, 0.6), "spin200": (1.0, 0.1, 0.6)},
+             {DEEPER_DIP: "AGREE", CATCHES_UP: "DISAGREE"}),
+            ("spin dips less, catches up", {"circle": (1.0, 0.3, 0.6), "spin157": (0.7, 0.3, 0.6),
+                                            "spin200": (0.5, 0.3, 0.6)}, {DEEPER_DIP: "DISAGREE", CATCHES_UP: "AGREE"})):
+        for name, (peak, low, later) in curves.items():
+            rewrite(os.path.join(work, "cases", name, "diagnostics.csv.gz"), "fluid_ke",
+                    lambda t, _: float(np.interp(t, [0.0, 0.005, 0.015, 0.025], [0.0, peak, low, later])))
+        got = verdicts(work)[1]
+        for text, want in expected.items():
+            print(f"{'ok  ' if got.get(text) == want else 'FAIL'}  {step}: {text}: {got.get(text)} (expected {want})")
+            ok = ok and got.get(text) == want
     print("entry compare check: " + ("PASS" if ok else "FAIL"))
     return 0 if ok else 1
 

@@ -41,6 +41,9 @@ SEAL_TO_BODY_SPREAD_D = 0.75
 # against a noise of 20-50 Pa in the 0.2 ms mean at D/40) noise alone rises by under 1 x (the spinning
 # cases: 0.0-0.1 x; test/water_entry_phases_check.py, 40 noise samples).
 REBOUND_NOISE = 3.0
+# The fluid's kinetic-energy minimum between separation and seal, as a fraction of its peak before it:
+# the circle's is 0.310, 0.281 and 0.257 at D/20, 28, 40 (falling with dx), so it is known to 0.053.
+KE_DIP_SPREAD = 0.053
 
 
 def rising(values, relative=0.0, absolute=0.0):
@@ -171,6 +174,38 @@ def main():
             f"{c} {v:.3f}" for c, v in e.items())
     statement("The fastest spin gives the fluid the least energy (figure 12)", ["circle", "spin157", "spin200"],
               spin_transfer, histories=True)
+
+    def ke_dip(name):
+        """The fluid's kinetic energy / entry KE: its peak before its minimum between separation and
+        seal (the run's end where it has not sealed), the minimum, and its highest from there to 30 ms
+        after the seal (figure 12b)."""
+        h, m = runs[name]
+        t, k, ph = h["fluid_time"], h["ke_fluid"] / m["ke0"], m["phases"]
+        seal = ph["seal"] if np.isfinite(ph["seal"]) else t[-1]
+        i = int(np.argmin(np.where((t > ph["separation"]) & (t <= seal), k, np.inf)))
+        return k[:i + 1].max(), k[i], k[i:][t[i:] <= seal + 0.03].max()
+    spin_order = ["circle", "spin157", "spin200"]
+
+    def dip_text():
+        return "fluid KE / entry KE, peak, minimum (their ratio), highest after it: " + ", ".join(
+            f"{c} {p:.3f}, {lo:.3f} ({lo / p:.2f}), {hi:.3f}" for c, (p, lo, hi) in ((c, ke_dip(c)) for c in spin_order))
+
+    def spin_deeper_dip():
+        depth = [ke_dip(c)[1] / ke_dip(c)[0] for c in spin_order]  # the smaller, the more pronounced
+        agree = True if rising(depth[::-1], absolute=KE_DIP_SPREAD) else False if rising(
+            depth, absolute=KE_DIP_SPREAD) else None
+        return agree, dip_text() + f" (spread of the ratio {KE_DIP_SPREAD})"
+    statement("With spin the fluid's kinetic-energy minimum is more pronounced (figure 12b)", spin_order,
+              spin_deeper_dip, histories=True)
+
+    def spin_catches_up():
+        circle = ke_dip("circle")
+        gap = {c: (ke_dip(c)[0] / circle[0], ke_dip(c)[2] / circle[2]) for c in spin_order[1:]}
+        agree = all(after > before + KE_DIP_SPREAD for before, after in gap.values())
+        return agree, dip_text() + "; against the circle's, " + ", ".join(
+            f"{c} {before:.2f} at the peak, {after:.2f} after the minimum" for c, (before, after) in gap.items())
+    statement("After that minimum the fluid's kinetic energy with spin approaches the circle's (figure 12b)", spin_order,
+              spin_catches_up, histories=True)
 
     def widest_band(name):
         h, m = runs[name]
