@@ -246,6 +246,7 @@ def analyse(out_dir):
         "penetration": y0 - body[up],
         "vy": body["v" + up],  # vertical velocity
         "omega": body["wz"] if s["dim"] == 2 else np.sqrt(body["wx"] ** 2 + body["wy"] ** 2 + body["wz"] ** 2),
+        "angle": body["angle"],  # the body's rotation since the start [rad] (bodies.csv angle)
         "p_probe": body["p_probe"],
         "p_probe_mean": time_mean(body["p_probe"], t, MEAN_WINDOW),  # for plots and fixed-time values
         "drag": body["f" + up],  # the fluid's vertical force on the body [N/m in 2D, N in 3D]

@@ -26,7 +26,9 @@ the fluid's kinetic energy made up as a peak at 5 ms, a minimum at 15 ms and a r
 spin the minimum more pronounced AGREEs where the spinning cases dip deeper (minimum / peak 0.2
 and 0.1 against the circle's 0.3) and DISAGREEs where they dip less; after it the fluid's energy
 approaches the circle's AGREEs where their peaks are lower and their rises the circle's, and
-DISAGREEs where their peaks are the circle's too.
+DISAGREEs where their peaks are the circle's too. Last, the shapes' rotations made up: the prolate
+cylinder's small rotations AGREE with ar0.5 turned 0.06 rad and the others 0.005, DISAGREE with
+ar0.5 at 0.005 too, and are UNRESOLVED with ar0.8 turned more (0.08).
 Usage: entry_compare_check.py KEPT_ARCHIVE WORK_DIR. Exit status 0 when all hold.
 """
 import csv
@@ -46,6 +48,7 @@ INFLECTION = "The inflection after the impact disappears with spin (figure 10)"
 WIDER = "The cavity becomes wider with the aspect ratio (figures 6-9)"
 DEEPER_DIP = "With spin the fluid's kinetic-energy minimum is more pronounced (figure 12b)"
 CATCHES_UP = "After that minimum the fluid's kinetic energy with spin approaches the circle's (figure 12b)"
+PROLATE = "The prolate cylinder (AR 0.5) shows small rotations (figure 6)"
 DENSITY = "Denser cylinders pinch off later and farther from the body (figure 15)"
 
 
@@ -198,6 +201,15 @@ def main():
         for text, want in expected.items():
             print(f"{'ok  ' if got.get(text) == want else 'FAIL'}  {step}: {text}: {got.get(text)} (expected {want})")
             ok = ok and got.get(text) == want
+    # The prolate cylinder's rotation, |angle| in rad made up for each shape.
+    for step, turns, expected in (("ar0.5 turns", {"ar0.5": 0.06}, "AGREE"), ("none turns", {}, "DISAGREE"),
+                                  ("ar0.8 turns more", {"ar0.5": 0.06, "ar0.8": 0.08}, "UNRESOLVED")):
+        for name in ("ar0.5", "ar0.8", "circle", "ar1.2", "ar1.5"):
+            rewrite(os.path.join(work, "cases", name, "bodies.csv.gz"), "angle",
+                    lambda t, _: turns.get(name, 0.005) * math.sin(t / 0.01))
+        got = verdicts(work)[1].get(PROLATE)
+        print(f"{'ok  ' if got == expected else 'FAIL'}  rotation, {step}: {got} (expected {expected})")
+        ok = ok and got == expected
     print("entry compare check: " + ("PASS" if ok else "FAIL"))
     return 0 if ok else 1
 

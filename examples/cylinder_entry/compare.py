@@ -44,6 +44,9 @@ REBOUND_NOISE = 3.0
 # The fluid's kinetic-energy minimum between separation and seal, as a fraction of its peak before it:
 # the circle's is 0.310, 0.281 and 0.257 at D/20, 28, 40 (falling with dx), so it is known to 0.053.
 KE_DIP_SPREAD = 0.053
+# How far a body that should not turn turns up to its seal by the flow's small asymmetries: the
+# circle's largest |angle| was 0.17-0.52 degrees (D/20, 28, 40; both tanks).
+ROTATION_FLOOR_DEG = 0.52
 
 
 def rising(values, relative=0.0, absolute=0.0):
@@ -126,6 +129,19 @@ def main():
         return rising(w.values(), RELATIVE_SPREAD["cavity_width_20ms"]), "open cavity's width / D at 20 ms: " + ", ".join(
             f"{c} {v:.2f}" for c, v in w.items()) + f" (spread {RELATIVE_SPREAD['cavity_width_20ms']:.1%})"
     statement("The cavity becomes wider with the aspect ratio (figures 6-9)", SHAPES, wider, histories=True)
+
+    def prolate_turns():
+        turn = {}
+        for c in SHAPES:  # up to the seal (the run's end where it has not sealed)
+            h, m = runs[c]
+            before = ~(h["time"] > m["phases"]["seal"])
+            turn[c] = float(np.degrees(np.abs(h["angle"][before]).max()))
+        largest = max(turn, key=turn.get)
+        turns = turn["ar0.5"] > 3 * ROTATION_FLOOR_DEG  # beyond what asymmetry alone turns a body
+        agree = (True if largest == "ar0.5" else None) if turns else False
+        return agree, "largest |rotation| up to the seal: " + ", ".join(f"{c} {v:.2f} deg" for c, v in turn.items()) + (
+            f" (the circle's by asymmetry alone: up to {ROTATION_FLOOR_DEG} deg)")
+    statement("The prolate cylinder (AR 0.5) shows small rotations (figure 6)", SHAPES, prolate_turns, histories=True)
 
     def rebound(name, window=water_entry.REBOUND_WINDOW):
         h = runs[name][0]
