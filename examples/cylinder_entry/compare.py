@@ -139,7 +139,7 @@ def main():
         largest = max(turn, key=turn.get)
         turns = turn["ar0.5"] > 3 * ROTATION_FLOOR_DEG  # beyond what asymmetry alone turns a body
         agree = (True if largest == "ar0.5" else None) if turns else False
-        return agree, "largest |rotation| up to the seal: " + ", ".join(f"{c} {v:.2f} deg" for c, v in turn.items()) + (
+        return agree, "largest rotation (either way) up to the seal: " + ", ".join(f"{c} {v:.2f} deg" for c, v in turn.items()) + (
             f" (the circle's by asymmetry alone: up to {ROTATION_FLOOR_DEG} deg)")
     statement("The prolate cylinder (AR 0.5) shows small rotations (figure 6)", SHAPES, prolate_turns, histories=True)
 
