@@ -10,6 +10,8 @@
     cell: whether a cell on a boundary counts;
   - no energy is created: from step 1 on, the fluid's kinetic + potential energy gained never exceeds
     the body's kinetic + potential energy lost (by more than 1e-6 of the entry kinetic energy).
+  - the figures are written: a comparison plot per quantity, the circle's energies and its strip
+    (PNGs newer than the run), none for the failed case.
 Usage: entry_study_check.py STUDY_DIR SECOND_RUN_LOG"""
 import csv
 import math
@@ -56,4 +58,25 @@ body_energy = (b["ke_trans"] + b["ke_rot"] + b["pe"])[1:]
 fluid_energy = d["fluid_ke"] + d["fluid_pe"]
 created = max((fluid_energy - fluid_energy[0]) - (body_energy[0] - body_energy)) / (b["ke_trans"][0] + b["ke_rot"][0])
 ok &= vc.check("energy created / entry energy", created, 1e-6)
+
+# The figures the study writes: one comparison plot per quantity, and the circle's energies with its
+# phases and its strip of particles at them (the failed case has none), each a PNG of this study's.
+figures = os.path.join(out, "figures")
+expected = [f"{q}.png" for q in ("probe_pressure", "probe_pressure_early", "drag", "deceleration", "penetration",
+                                 "vertical_velocity", "angular_velocity", "body_energy", "fluid_energy",
+                                 "energy_transferred", "cavity_area", "splash_height", "axis_level")]
+expected += ["energy_circle.png", "strip_circle.png"]
+since = os.path.getmtime(os.path.join(out, "cases", "circle", "diagnostics.csv"))
+bad = []
+for name in expected:
+    path = os.path.join(figures, name)
+    if not os.path.isfile(path) or os.path.getmtime(path) < since:
+        bad.append(f"{name} (missing or older than the run)")
+        continue
+    with open(path, "rb") as f:
+        if f.read(8) != b"\x89PNG\r\n\x1a\n":
+            bad.append(f"{name} (not a PNG)")
+print("figures: " + (", ".join(bad) if bad else f"all {len(expected)} written"))
+ok &= vc.check("figures missing or not PNG", float(len(bad)), 0.5)
+ok &= vc.check("figures of the failed case", float(len([f for f in os.listdir(figures) if "too_thin" in f])), 0.5)
 sys.exit(0 if ok else 1)
