@@ -74,12 +74,13 @@ def keep(study_dir, cases, archive):
         raise SystemExit("keep_histories.py: nothing written:\n  " + "\n  ".join(problems))
 
     for c in cases:
-        keep_case(os.path.join(study_dir, "cases", c), by_name[c], columns, archive)
+        keep_case(os.path.join(study_dir, "cases", c), by_name[c], columns, archive, order=list(by_name))
 
 
-def keep_case(case_dir, row, columns, archive):
+def keep_case(case_dir, row, columns, archive, order=()):
     """One finished case: its histories from CASE_DIR, gzipped, into ARCHIVE/cases/NAME, and its
-    summary ROW (columns COLUMNS, as study.py writes them) in place in ARCHIVE/summary.csv.
+    summary ROW (columns COLUMNS, as study.py writes them) in place in ARCHIVE/summary.csv, its rows
+    in the study's ORDER of case names (cases it does not name after them, as they were).
     scripts/study.py --keep calls this as each case finishes."""
     require_columns(archive, columns)
     _, kept = read_summary(os.path.join(archive, "summary.csv"))
@@ -91,9 +92,11 @@ def keep_case(case_dir, row, columns, archive):
             shutil.copyfileobj(src, dst)
     names = [r["case"] for r in kept]
     if name in names:
-        kept[names.index(name)] = row  # in its place: the archive keeps the study's order
+        kept[names.index(name)] = row
     else:
         kept.append(row)
+    rank = {c: i for i, c in enumerate(order)}
+    kept.sort(key=lambda r: rank.get(r["case"], len(rank)))  # stable: unnamed cases keep their order
     write_summary(archive, columns, kept)
     print(f"kept {name} in {target}; summary: {os.path.join(archive, 'summary.csv')} ({len(kept)} cases)")
 

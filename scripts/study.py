@@ -464,7 +464,7 @@ def main():
         row, analysed = summaries[c.name] = summary_row(c)
         if analysed:
             try:
-                keep_histories.keep_case(c.dir, row, SUMMARY_COLUMNS, a.keep)
+                keep_histories.keep_case(c.dir, row, SUMMARY_COLUMNS, a.keep, order=[s[0] for s in specs])
             except (SystemExit, OSError) as e:  # the other cases go on; the run folder still holds it
                 print(f"[study] {c.name}: not kept in {a.keep}: {e}", flush=True)
 

@@ -3,7 +3,8 @@
 
 - the kept (gzipped) histories give scripts/water_entry.py's measurements exactly as the run folder
   does, and the archive's summary.csv holds the case's row as the study wrote it;
-- keeping a case again replaces its row (one row per case);
+- keeping a case again replaces its row (one row per case); a case kept into an archive whose rows
+  came in another order goes in the study's order, with the cases the study does not name after;
 - a failed case is refused and nothing is written;
 - study.py --keep (STUDY_DIR.kept, the ctest study's first run) kept the circle as it finished, with
   the same row and measurements, and not the failed case.
@@ -21,6 +22,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCRIPTS = os.path.join(HERE, "..", "scripts")
 sys.path.insert(0, SCRIPTS)
+import keep_histories  # noqa: E402
 import water_entry  # noqa: E402
 
 
@@ -67,6 +69,18 @@ def main():
     r = keep(study, archive, "circle")
     if r.returncode != 0 or len(rows(os.path.join(archive, "summary.csv"))) != 1:
         failures.append("keeping the circle again did not replace its row")
+    # The study's order: rows "spin200", "other" and "ar0.5" kept in that order (as cases finish), then
+    # the circle kept with the study's order ar0.5, circle, spin200.
+    ordered = os.path.join(work, "ordered")
+    shutil.rmtree(ordered, ignore_errors=True)
+    os.makedirs(ordered)
+    columns = list(study_row[0])
+    keep_histories.write_summary(ordered, columns, [dict(study_row[0], case=c) for c in ("spin200", "other", "ar0.5")])
+    keep_histories.keep_case(os.path.join(study, "cases", "circle"), study_row[0], columns, ordered,
+                             order=["ar0.5", "circle", "spin200"])
+    got = [x["case"] for x in rows(os.path.join(ordered, "summary.csv"))]
+    if got != ["ar0.5", "circle", "spin200", "other"]:
+        failures.append(f"the archive's rows are not in the study's order: {got}")
     before = open(os.path.join(archive, "summary.csv")).read()
     r = keep(study, archive, "too_thin")
     if r.returncode == 0 or "nothing written" not in r.stderr or "not ok" not in r.stderr:
