@@ -45,7 +45,8 @@ REBOUND_NOISE = 3.0
 # the circle's is 0.310, 0.281 and 0.257 at D/20, 28, 40 (falling with dx), so it is known to 0.053.
 KE_DIP_SPREAD = 0.053
 # How far a body that should not turn turns up to its seal by the flow's small asymmetries: the
-# circle's largest |angle| was 0.17-0.52 degrees (D/20, 28, 40; both tanks).
+# circle's largest |angle| was 0.17-0.52 degrees (D/20, 28, 40; both tanks). A body turns when it
+# turns by more than 3 x this.
 ROTATION_FLOOR_DEG = 0.52
 
 
@@ -139,8 +140,8 @@ def main():
         largest = max(turn, key=turn.get)
         turns = turn["ar0.5"] > 3 * ROTATION_FLOOR_DEG  # beyond what asymmetry alone turns a body
         agree = (True if largest == "ar0.5" else None) if turns else False
-        return agree, "largest rotation (either way) up to the seal: " + ", ".join(f"{c} {v:.2f} deg" for c, v in turn.items()) + (
-            f" (the circle's by asymmetry alone: up to {ROTATION_FLOOR_DEG} deg)")
+        return agree, "largest rotation (either way) up to the seal: " + ", ".join(
+            f"{c} {v:.2f} deg" for c, v in turn.items()) + f" (the circle's by asymmetry alone: up to {ROTATION_FLOOR_DEG} deg)"
     statement("The prolate cylinder (AR 0.5) shows small rotations (figure 6)", SHAPES, prolate_turns, histories=True)
 
     def rebound(name, window=water_entry.REBOUND_WINDOW):
