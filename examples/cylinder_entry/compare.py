@@ -13,6 +13,7 @@ known only to the band where the open cavity is within 1 % of its largest (WIDES
 """
 import argparse
 import csv
+import functools
 import os
 import sys
 
@@ -144,6 +145,7 @@ def main():
             f"{c} {v:.2f} deg" for c, v in turn.items()) + f" (the circle's by asymmetry alone: up to {ROTATION_FLOOR_DEG} deg)"
     statement("The prolate cylinder (AR 0.5) shows small rotations (figure 6)", SHAPES, prolate_turns, histories=True)
 
+    @functools.lru_cache(maxsize=None)  # each statement asks for a case's rebound more than once
     def rebound(name, window=water_entry.REBOUND_WINDOW):
         h = runs[name][0]
         return water_entry.pressure_rebound(h["time"], h["p_probe"], window)
@@ -192,6 +194,7 @@ def main():
     statement("The fastest spin gives the fluid the least energy (figure 12)", ["circle", "spin157", "spin200"],
               spin_transfer, histories=True)
 
+    @functools.lru_cache(maxsize=None)
     def ke_dip(name):
         """The fluid's kinetic energy / entry KE: its peak before its minimum between separation and
         seal (the run's end where it has not sealed), the minimum, and its highest from there to 30 ms
