@@ -245,6 +245,8 @@ def analyse(out_dir):
         "time": t,
         "penetration": y0 - body[up],
         "vy": body["v" + up],  # vertical velocity
+        # how far the body has moved off its vertical line (the wake's drift after the seal)
+        "sideways": np.sqrt(sum((body[a] - body[a][0]) ** 2 for a in "xyz"[:s["dim"]] if a != up)),
         "omega": body["wz"] if s["dim"] == 2 else np.sqrt(body["wx"] ** 2 + body["wy"] ** 2 + body["wz"] ** 2),
         "angle": body["angle"],  # the body's rotation since the start [rad] (bodies.csv angle)
         "p_probe": body["p_probe"],

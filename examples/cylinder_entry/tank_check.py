@@ -4,7 +4,8 @@
 
 Each RUN is a finished run folder or a kept case (scripts/keep_histories.py); the last one is the
 reference (the largest tank). Prints, as Markdown, the reference's penetration and vertical speed at
-fixed times and each other tank's difference from it, then the impact's numbers and the seal.
+fixed times and each other tank's difference from it, how far each body has moved off its vertical
+line, then the impact's numbers and the seal.
 --spread adds the resolution's spread at the same times: (max - min) / mean |value| over the given
 runs (the same case at several resolutions), the yardstick README ("The tank") holds the
 differences to.
@@ -54,6 +55,9 @@ def main():
                 v = [abs(we.at(t, h["time"], h[q])) for h in spread]
                 cells.append(f"{(max(v) - min(v)) / (sum(v) / len(v)) * 100:.1f} %")
             print(row([f"resolution's spread, {name}"] + cells))
+    # Off the axis: a distance whose side is chance (the wake's asymmetry), so each tank's own value.
+    for label, h, _ in runs[::-1]:
+        print(row([f"off the axis, {label} [D]"] + [f"{we.at(t, h['time'], h['sideways']) / D:.2f}" for t in ts]))
     print()
     print(row(["tank", "peak p [kPa]", "p 1 ms [kPa]", "p 5 ms [kPa]", "seal [ms]", "seal depth [D]", "seal above the body [D]", "type",
                "steps' time [s]"]))
