@@ -4,8 +4,8 @@
        rho4000_wide_D20   12 D x 18 D, the tank of paper_wide.study.xml's dense cases;
        rho4000_wider_D20  16 D x 20 D, the reference.
      The resolution's yardstick is rho4000 at D / dx = 20 against the study's D / dx = 40 in the
-     same tank (results/D40_hexagonal). About 2.8 core-hours; the largest first, so that two jobs
-     finish together:
+     same tank (results/D40_hexagonal). Then rho2000 and rho500 in both tanks (below). About
+     4.3 core-hours; the largest first, so that two jobs finish together:
        /usr/bin/python3 scripts/study.py examples/cylinder_entry/dense_tank.study.xml jobs 2 threads 1
      (jobs and threads with their two leading dashes). -->
 <ParameterList name="Study">
@@ -43,5 +43,45 @@
         <Parameter name="cavity high" type="string" value="Output/Cavity/Upper Corner={0.1524, 0.3048}"/>
       </ParameterList>
     </ParameterList>
+    <!-- The density statement at D / dx = 20 in both tanks (with the circle's convergence.study.xml
+         runs circle_D20 and wide_tank_D20): rho2000 in 12 D x 18 D and its own 8 D x 16 D, rho500 in
+         12 D x 10 D and its own 8 D x 8 D. -->
+    <ParameterList name="rho2000_wide_D20">
+      <Parameter name="Scene" type="string" value="rho2000.xml"/>
+      <ParameterList name="Sets">
+        <Parameter name="domain low" type="string" value="Domain/Lower Corner={-0.25, -0.49}"/>
+        <Parameter name="domain high" type="string" value="Domain/Upper Corner={0.25, 0.65}"/>
+        <Parameter name="water low" type="string" value="Geometry/Blocks/Water/Lower Corner={-0.1524, -0.4572}"/>
+        <Parameter name="water high" type="string" value="Geometry/Blocks/Water/Upper Corner={0.1524, 0.0}"/>
+        <Parameter name="tank low" type="string" value="Geometry/Blocks/Tank/Lower Corner={-0.1524, -0.4572}"/>
+        <Parameter name="tank high" type="string" value="Geometry/Blocks/Tank/Upper Corner={0.1524, 0.6096}"/>
+        <Parameter name="cavity low" type="string" value="Output/Cavity/Lower Corner={-0.1524, -0.4572}"/>
+        <Parameter name="cavity high" type="string" value="Output/Cavity/Upper Corner={0.1524, 0.3048}"/>
+      </ParameterList>
+    </ParameterList>
+    <ParameterList name="rho2000_D20">
+      <Parameter name="Scene" type="string" value="rho2000.xml"/>
+    </ParameterList>
+    <ParameterList name="rho500_wide_D20">
+      <Parameter name="Scene" type="string" value="rho500.xml"/>
+      <ParameterList name="Sets">
+        <Parameter name="domain low" type="string" value="Domain/Lower Corner={-0.25, -0.28}"/>
+        <Parameter name="domain high" type="string" value="Domain/Upper Corner={0.25, 0.65}"/>
+        <Parameter name="water low" type="string" value="Geometry/Blocks/Water/Lower Corner={-0.1524, -0.254}"/>
+        <Parameter name="water high" type="string" value="Geometry/Blocks/Water/Upper Corner={0.1524, 0.0}"/>
+        <Parameter name="tank low" type="string" value="Geometry/Blocks/Tank/Lower Corner={-0.1524, -0.254}"/>
+        <Parameter name="tank high" type="string" value="Geometry/Blocks/Tank/Upper Corner={0.1524, 0.6096}"/>
+        <Parameter name="cavity low" type="string" value="Output/Cavity/Lower Corner={-0.1524, -0.254}"/>
+        <Parameter name="cavity high" type="string" value="Output/Cavity/Upper Corner={0.1524, 0.3048}"/>
+      </ParameterList>
+    </ParameterList>
+    <ParameterList name="rho500_D20">
+      <Parameter name="Scene" type="string" value="rho500.xml"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Groups">
+    <ParameterList name="rho4000_tanks"><Parameter name="Cases" type="string" value="rho4000_D20 rho4000_wide_D20 rho4000_wider_D20"/></ParameterList>
+    <ParameterList name="density_base"><Parameter name="Cases" type="string" value="rho500_D20 rho2000_D20 rho4000_D20"/></ParameterList>
+    <ParameterList name="density_wide"><Parameter name="Cases" type="string" value="rho500_wide_D20 rho2000_wide_D20 rho4000_wide_D20"/></ParameterList>
   </ParameterList>
 </ParameterList>
