@@ -81,7 +81,7 @@ foreach(case elliptical_drop taylor_green poiseuille greenhow_lin)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/verify-${case})
   add_test(NAME verify:${case}
     COMMAND sh -c "$<TARGET_FILE:plunge> run ${PROJECT_SOURCE_DIR}/examples/${case}/scene.xml --output ${dir} > ${dir}.log && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/${case}/compare.py ${dir} --plot ${dir}.png")
-  set_tests_properties(verify:${case} PROPERTIES LABELS verification TIMEOUT 900)
+  set_tests_properties(verify:${case} PROPERTIES LABELS verification TIMEOUT 900 FIXTURES_SETUP ${case}_run)
 endforeach()
 
 # The drop at the issue's finest spacing (dx = 0.0125, 20 108 particles, ~80 s): it needs the
@@ -282,7 +282,8 @@ set_tests_properties(verify:slamming-coarse PROPERTIES LABELS verification TIMEO
 add_test(NAME plot:bodies
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/plot_bodies.py ${CMAKE_CURRENT_BINARY_DIR}/verify-greenhow_lin
           --output ${CMAKE_CURRENT_BINARY_DIR}/plot-bodies.png)
-set_tests_properties(plot:bodies PROPERTIES LABELS regression DEPENDS verify:greenhow_lin)
+# It plots verify:greenhow_lin's run (the fixture runs that case first when this one is chosen alone).
+set_tests_properties(plot:bodies PROPERTIES LABELS regression FIXTURES_REQUIRED greenhow_lin_run)
 # The floating cylinder at D/dx = 10 (1 s settling + 1 s free, ~40 s): draft within 2 % of D of
 # Archimedes' and the body slower than 1e-3 sqrt(g D) after its release.
 set(dir ${CMAKE_CURRENT_BINARY_DIR}/verify-floating-coarse)
