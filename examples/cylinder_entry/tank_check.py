@@ -59,12 +59,13 @@ def main():
     for label, h, _ in runs[::-1]:
         print(row([f"off the axis, {label} [D]"] + [f"{we.at(t, h['time'], h['sideways']) / D:.2f}" for t in ts]))
     print()
-    print(row(["tank", "peak p [kPa]", "p 1 ms [kPa]", "p 5 ms [kPa]", "seal [ms]", "seal depth [D]", "seal above the body [D]", "type",
-               "steps' time [s]"]))
+    print(row(["tank", "peak p [kPa]", "p 1 ms [kPa]", "p 5 ms [kPa]", "seal [ms]", "seal depth [D]",
+               "seal above the body [D]", "type", "steps' time [s]"]))
     print(row(["---"] * 9))
     for label, _, m in runs:
         print(row([label, f"{m['peak_pressure'] / 1e3:.1f}", f"{m['p_1ms'] / 1e3:.2f}", f"{m['p_5ms'] / 1e3:.2f}",
-                   f"{m['seal_time'] * 1e3:.1f}", f"{m['seal_depth'] / D:.2f}", f"{m['seal_to_body'] / D:.2f}", m["seal_type"], f"{m['step_time_s']:.0f}"]))
+                   f"{m['seal_time'] * 1e3:.1f}", f"{m['seal_depth'] / D:.2f}", f"{m['seal_to_body'] / D:.2f}",
+                   m["seal_type"], f"{m['step_time_s']:.0f}"]))
 
 
 if __name__ == "__main__":
