@@ -373,13 +373,14 @@ add_test(NAME regression:tank-check
 set_tests_properties(regression:tank-check PROPERTIES LABELS regression
   PASS_REGULAR_EXPRESSION "\\| wide, difference \\| -0\\.2 % \\| -0\\.2 % \\| -0\\.3 % \\| -0\\.4 % \\| -0\\.4 % \\| -0\\.3 % \\| -0\\.2 % \\|.*exit status 0")
 # The dense cases' tank check (README, "The dense cases' tank"): rho4000 at D/20 in 12 D x 18 D within
-# 0.8 % of 16 D x 20 D in penetration up to 150 ms, and both sealing at 108.0 ms.
+# 0.8 % of 16 D x 20 D in penetration up to 150 ms, both sealing at 108.0 ms, and the body in the
+# largest tank off its axis by 0.42 D at 0.25 s.
 set(dense_kept ${PROJECT_SOURCE_DIR}/examples/cylinder_entry/results/dense_tank/cases)
 add_test(NAME regression:dense-tank-check
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_status.sh /usr/bin/python3 ${PROJECT_SOURCE_DIR}/examples/cylinder_entry/tank_check.py
           ${dense_kept}/rho4000_D20:own ${dense_kept}/rho4000_wide_D20:wide ${dense_kept}/rho4000_wider_D20:wider)
 set_tests_properties(regression:dense-tank-check PROPERTIES LABELS regression
-  PASS_REGULAR_EXPRESSION "\\| wide, difference \\| -0\\.0 % \\| -0\\.0 % \\| -0\\.1 % \\| -0\\.3 % \\| -0\\.6 % \\| -0\\.8 % \\| -0\\.8 % \\| -0\\.5 % \\|.*\\| wide \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| 108\\.0 \\|.*\\| wider \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| 108\\.0 \\|.*exit status 0")
+  PASS_REGULAR_EXPRESSION "\\| wide, difference \\| -0\\.0 % \\| -0\\.0 % \\| -0\\.1 % \\| -0\\.3 % \\| -0\\.6 % \\| -0\\.8 % \\| -0\\.8 % \\| -0\\.5 % \\|.*\\| off the axis, wider \\[D\\] \\| 0\\.00 \\| 0\\.00 \\| 0\\.00 \\| 0\\.00 \\| 0\\.00 \\| 0\\.00 \\| 0\\.00 \\| 0\\.01 \\| 0\\.16 \\| 0\\.42 \\|.*\\| wide \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| 108\\.0 \\|.*\\| wider \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| 108\\.0 \\|.*exit status 0")
 add_test(NAME unit:study-interrupt COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_interrupt_check.py)
 set_tests_properties(unit:study-interrupt PROPERTIES LABELS unit TIMEOUT 180)
 # The paper's von Karman model of the sphere's entry (scripts/von_karman.py, Eqs. 17-24): closed
