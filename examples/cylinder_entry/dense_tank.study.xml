@@ -1,4 +1,4 @@
-<!-- The tank-size check for the dense cases (README, "The tank"): rho4000, the body that goes deepest
+<!-- The tank-size check for the dense cases (README, "The dense cases' tank"): rho4000, the body that goes deepest
      (12 D by 0.25 s), at D / dx = 20 in three tanks, as the circle's check in convergence.study.xml:
        rho4000_D20        its own scene, 8 D wide and 16 D deep (rho4000.xml);
        rho4000_wide_D20   12 D x 18 D, the tank of paper_wide.study.xml's dense cases;
