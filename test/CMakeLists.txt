@@ -300,6 +300,12 @@ add_test(NAME verify:cylinder_entry-study
   COMMAND sh -c "rm -rf $0 $0.kept && /usr/bin/python3 $1/scripts/study.py $1/test/data/entry.study.xml --output $0 --plunge $2 --keep $0.kept > $0.first.log 2>&1; /usr/bin/python3 $1/scripts/study.py $1/test/data/entry.study.xml --output $0 --plunge $2 > $0.second.log 2>&1; /usr/bin/python3 $1/test/entry_study_check.py $0 $0.second.log"
           ${PLUNGE_ENTRY_STUDY} ${PROJECT_SOURCE_DIR} $<TARGET_FILE:plunge>)
 set_tests_properties(verify:cylinder_entry-study PROPERTIES LABELS verification TIMEOUT 600 FIXTURES_SETUP entry_study)
+# A study case parked (scripts/park_cases.py), its run folder deleted as on a new machine, put back
+# and resumed: the same histories as resumed from plunge's own checkpoint, and within the solver's
+# tolerance of the case run without a break.
+add_test(NAME verify:study-park-case
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/park_cases_check.py $<TARGET_FILE:plunge>)
+set_tests_properties(verify:study-park-case PROPERTIES LABELS verification TIMEOUT 600)
 # The entry scene's lattice, kernel and h keep the water's rows from sliding under pressure (the row
 # model, examples/hydrostatic_tank/sliding_modes.py --ideal): the square lattice with Wendland C2 at
 # h = 1.5 dx, which slid along the tank's walls at D/40 and blew spin157 up, is caught. A guard that
