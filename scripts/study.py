@@ -8,9 +8,12 @@
 The study file (NAME.study.xml) is a Teuchos XML ParameterList (examples/cylinder_entry/paper.study.xml):
     Output             folder of the study (relative to the current directory; --output wins)
     Sets               sublist of "PATH=VALUE" strings applied to every case (--set adds more)
-    Cases/NAME         Scene (relative to the study file) and an optional Sets sublist
+    Set Groups/NAME    sublist of "PATH=VALUE" strings that cases name in Uses (a tank, say)
+    Cases/NAME         Scene (relative to the study file), optional Uses (Set Groups' names, space
+                       separated: their sets, in that order, come before the case's own) and an
+                       optional Sets sublist
     Sweeps/NAME        Scene, Parameter (a scene path), Values (space separated) and optional
-                       Labels: one case NAME_LABEL per value
+                       Labels: one case NAME_LABEL per value; Uses and Sets as for a case
     Groups/NAME        Cases (space separated): the comparison plots are drawn per group too
                        (figures/NAME_QUANTITY.png), like the paper's figures per family of cases
 Every case runs `plunge run SCENE --output DIR/cases/NAME --set ...` with OMP_NUM_THREADS set so
@@ -81,13 +84,24 @@ def read_study(path):
     def sub(node, name):
         return next((c for c in sublists(node) if c.get("name") == name), None)
 
-    def sets_of(node, where):
-        s = sub(node, "Sets")
-        out = list(params(s).values()) if s is not None else []
+    def assignments(node, where):
+        out = list(params(node).values()) if node is not None else []
         for v in out:
             if "=" not in v:
-                raise StudyError(f"{path}: {where}/Sets: '{v}' is not PATH=VALUE")
+                raise StudyError(f"{path}: {where}: '{v}' is not PATH=VALUE")
         return out
+
+    set_groups = {g.get("name"): assignments(g, "Set Groups/" + g.get("name"))
+                  for g in (sublists(sub(root, "Set Groups")) if sub(root, "Set Groups") is not None else [])}
+
+    def sets_of(node, where):
+        used = []
+        for name in params(node).get("Uses", "").split():
+            if name not in set_groups:
+                raise StudyError(f"{path}: {where}/Uses: no Set Group '{name}' (the study has: "
+                                 f"{', '.join(set_groups) or 'none'})")
+            used += set_groups[name]
+        return used + assignments(sub(node, "Sets"), where + "/Sets")
 
     def scene_of(node, where):
         p = params(node)

@@ -353,6 +353,10 @@ add_test(NAME verify:cylinder_entry-study-ranks
   COMMAND sh -c "rm -rf $0 && /usr/bin/python3 $1/scripts/study.py $1/test/data/entry.study.xml --output $0 --plunge $2 --ranks 2 > $0.first.log 2>&1; /usr/bin/python3 $1/scripts/study.py $1/test/data/entry.study.xml --output $0 --plunge $2 --ranks 2 > $0.second.log 2>&1; grep -q 'circle: running (2 ranks' $0.first.log && /usr/bin/python3 $1/test/entry_study_check.py $0 $0.second.log"
           ${PLUNGE_ENTRY_STUDY}-ranks ${PROJECT_SOURCE_DIR} $<TARGET_FILE:plunge>)
 set_tests_properties(verify:cylinder_entry-study-ranks PROPERTIES LABELS verification TIMEOUT 600 PROCESSORS 2)
+# Study files' Set Groups (scripts/study.py read_study): Uses expands them in order before a case's
+# own Sets; unknown groups and entries that are not PATH=VALUE are refused.
+add_test(NAME unit:study-set-groups COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_set_groups_check.py)
+set_tests_properties(unit:study-set-groups PROPERTIES LABELS unit)
 # What the study's summary says of a failed case (scripts/study.py failure_message), on one process and on ranks.
 add_test(NAME unit:study-failure-message COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_failure_message_check.py)
 set_tests_properties(unit:study-failure-message PROPERTIES LABELS unit)

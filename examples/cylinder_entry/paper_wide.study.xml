@@ -21,6 +21,15 @@
     <Parameter name="cavity low" type="string" value="Output/Cavity/Lower Corner={-0.1524, -0.254}"/>
     <Parameter name="cavity high" type="string" value="Output/Cavity/Upper Corner={0.1524, 0.3048}"/>
   </ParameterList>
+  <!-- deep: the dense cases' water, 18 D deep (their scene files' is 16 D) -->
+  <ParameterList name="Set Groups">
+    <ParameterList name="deep">
+      <Parameter name="domain low" type="string" value="Domain/Lower Corner={-0.25, -0.49}"/>
+      <Parameter name="water low" type="string" value="Geometry/Blocks/Water/Lower Corner={-0.1524, -0.4572}"/>
+      <Parameter name="tank low" type="string" value="Geometry/Blocks/Tank/Lower Corner={-0.1524, -0.4572}"/>
+      <Parameter name="cavity low" type="string" value="Output/Cavity/Lower Corner={-0.1524, -0.4572}"/>
+    </ParameterList>
+  </ParameterList>
   <ParameterList name="Cases">
     <ParameterList name="circle"><Parameter name="Scene" type="string" value="circle.xml"/></ParameterList>
     <ParameterList name="ar0.5"><Parameter name="Scene" type="string" value="ar05.xml"/></ParameterList>
@@ -32,21 +41,11 @@
     <ParameterList name="rho500"><Parameter name="Scene" type="string" value="rho500.xml"/></ParameterList>
     <ParameterList name="rho2000">
       <Parameter name="Scene" type="string" value="rho2000.xml"/>
-      <ParameterList name="Sets">
-        <Parameter name="domain low" type="string" value="Domain/Lower Corner={-0.25, -0.49}"/>
-        <Parameter name="water low" type="string" value="Geometry/Blocks/Water/Lower Corner={-0.1524, -0.4572}"/>
-        <Parameter name="tank low" type="string" value="Geometry/Blocks/Tank/Lower Corner={-0.1524, -0.4572}"/>
-        <Parameter name="cavity low" type="string" value="Output/Cavity/Lower Corner={-0.1524, -0.4572}"/>
-      </ParameterList>
+      <Parameter name="Uses" type="string" value="deep"/>
     </ParameterList>
     <ParameterList name="rho4000">
       <Parameter name="Scene" type="string" value="rho4000.xml"/>
-      <ParameterList name="Sets">
-        <Parameter name="domain low" type="string" value="Domain/Lower Corner={-0.25, -0.49}"/>
-        <Parameter name="water low" type="string" value="Geometry/Blocks/Water/Lower Corner={-0.1524, -0.4572}"/>
-        <Parameter name="tank low" type="string" value="Geometry/Blocks/Tank/Lower Corner={-0.1524, -0.4572}"/>
-        <Parameter name="cavity low" type="string" value="Output/Cavity/Lower Corner={-0.1524, -0.4572}"/>
-      </ParameterList>
+      <Parameter name="Uses" type="string" value="deep"/>
     </ParameterList>
   </ParameterList>
   <ParameterList name="Groups">
