@@ -179,6 +179,28 @@ def pressure_rebound(t, p, window=REBOUND_WINDOW):
     return float(mean[w][i] - lowest[i]), float(t[w][i]), float(lowest[i]), noise
 
 
+KINK_WINDOW = (0.0003, 0.003)  # s after contact: past the impact's peak, to well after the inflection
+
+
+def pressure_kink(t, p, window=KINK_WINDOW, step=1e-5):
+    """The paper's inflection in the bottom pressure's decay after the impact (figure 4: it "marks a
+    sudden decrease in the slope of the curve"): the knee of a broken line, continuous there, fitted
+    by least squares to the pressure's MEAN_WINDOW mean within window, the knee tried every step
+    (kept 0.2 ms inside the window). Returns (the knee's time, the slope before it, the slope after
+    it) [s, Pa/s]."""
+    mean = time_mean(p, t, MEAN_WINDOW)
+    w = (t >= window[0]) & (t <= window[1])
+    tw, pw = t[w], mean[w]
+    best = None
+    for knee in np.arange(window[0] + 2e-4, window[1] - 2e-4, step):
+        a = np.c_[np.ones_like(tw), tw, np.maximum(tw - knee, 0.0)]
+        c = np.linalg.lstsq(a, pw, rcond=None)[0]
+        r = float(np.sum((a @ c - pw) ** 2))
+        if best is None or r < best[0]:
+            best = (r, float(knee), float(c[1]), float(c[1] + c[2]))
+    return best[1:]
+
+
 def seal_index(cav):
     """The cavity measurement (index into cav's columns) of the seal, as the module's docstring
     defines it; None where the body's cavity has not sealed for good before the end."""

@@ -22,7 +22,9 @@ rebound (600 Pa at 1.2 ms) in the circle's only, DISAGREEs with one in spin200's
 UNRESOLVED with none in the circle's. And the four ellipses as copies of the circle, their open
 cavity's width scaled: the cavity wider with the aspect ratio AGREEs for widths 0.8, 0.9, 1, 1.1,
 1.2 times the circle's, DISAGREEs with ar1.5's 0.9 times, and is UNRESOLVED with all equal. And
-the fluid's kinetic energy made up as a peak at 5 ms, a minimum at 15 ms and a rise to 25 ms: with
+their bottom pressures made up as broken lines whose slope falls 162, 54, 18, 6 and 2-fold at
+0.8 ms (ar0.5 to ar1.5): the knee sharper for low aspect ratios AGREEs, DISAGREEs with the folds
+reversed, and is UNRESOLVED with all 20-fold. And the fluid's kinetic energy made up as a peak at 5 ms, a minimum at 15 ms and a rise to 25 ms: with
 spin the minimum more pronounced AGREEs where the spinning cases dip deeper (minimum / peak 0.2
 and 0.1 against the circle's 0.3) and DISAGREEs where they dip less; after it the fluid's energy
 approaches the circle's AGREEs where their peaks are lower and their rises the circle's, and
@@ -49,6 +51,7 @@ WIDER = "The cavity becomes wider with the aspect ratio (figures 6-9)"
 DEEPER_DIP = "With spin the fluid's kinetic-energy minimum is more pronounced (figure 12b)"
 CATCHES_UP = "After that minimum the fluid's kinetic energy with spin approaches the circle's (figure 12b)"
 PROLATE = "The prolate cylinder (AR 0.5) shows small rotations (figure 6)"
+KNEE = "The inflection after the impact is more remarkable for low aspect ratios (figure 4)"
 DENSITY = "Denser cylinders pinch off later and farther from the body (figure 15)"
 
 
@@ -187,6 +190,17 @@ def main():
             rewrite(os.path.join(work, "cases", name, "cavity.csv.gz"), "width", lambda t, v: v * scale)
         got = verdicts(work)[1].get(WIDER)
         print(f"{'ok  ' if got == expected else 'FAIL'}  cavity width, {step}: {got} (expected {expected})")
+        ok = ok and got == expected
+    # The knee of the bottom pressure's decay against the aspect ratio: a broken line turning at 0.8 ms
+    # to 1.2 kPa/ms from FOLD times that.
+    for step, folds, expected in (("sharper for low AR", (162, 54, 18, 6, 2), "AGREE"),
+                                  ("sharper for high AR", (2, 6, 18, 54, 162), "DISAGREE"),
+                                  ("all equal", (20,) * 5, "UNRESOLVED")):
+        for name, fold in zip(("ar0.5", "ar0.8", "circle", "ar1.2", "ar1.5"), folds):
+            rewrite(os.path.join(work, "cases", name, "bodies.csv.gz"), "p_probe",
+                    lambda t, _: 5e3 - 1.2e6 * (t - 8e-4) * (fold if t < 8e-4 else 1.0))
+        got = verdicts(work)[1].get(KNEE)
+        print(f"{'ok  ' if got == expected else 'FAIL'}  knee, {step}: {got} (expected {expected})")
         ok = ok and got == expected
     # The fluid's kinetic-energy minimum with spin: (peak at 5 ms, minimum at 15 ms, level at 25 ms) in J/m.
     for step, curves, expected in (

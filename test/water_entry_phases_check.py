@@ -8,7 +8,8 @@ entry's peak is the largest probe pressure before the seal, not the collapse's p
 post-seal jet emerges where the axis level's JET_WINDOW average rises through the surface, not
 where a single measurement pokes above it, and never before the seal; the bottom pressure's rebound
 after the impact (the paper's inflection) is found where a made-up decay rises again, at its size,
-and a noisy decay without one rises by less than three times its noise.
+and a noisy decay without one rises by less than three times its noise; the knee of a made-up
+decay whose slope falls 25-fold is found at its time, with both slopes.
 Exit status 0 when all hold."""
 import os
 import sys
@@ -100,6 +101,14 @@ checks.append(("an 800 Pa rebound at 1.5 ms on a noisy decay: found there, over 
                abs(t_rise - 1.5e-3) < 3e-4 and 3 * noise < rise < 800.0, (rise, t_rise, noise)))
 rise, t_rise, _, noise = water_entry.pressure_rebound(tp, decay)
 checks.append(("the same decay without it: no rise above 3 x noise", rise < 3 * noise, (rise, noise)))
+# The inflection: a decay at 30 kPa/ms that turns at 0.8 ms to 1.2 kPa/ms, with the same noise. The
+# fitted knee within two 10-us steps of it, the slopes within 5 % (the 0.2 ms mean rounds the corner
+# symmetrically, so neither moves by more).
+knee = np.where(tp < 8e-4, 5e3 - 3e7 * (tp - 8e-4), 5e3 - 1.2e6 * (tp - 8e-4)) + rng.normal(0.0, 130.0, len(tp))
+t_knee, before, after = water_entry.pressure_kink(tp, knee)
+checks.append(("a decay whose slope falls from 30 to 1.2 kPa/ms at 0.8 ms: its knee and slopes",
+               abs(t_knee - 8e-4) <= 2e-5 and abs(before / -3e7 - 1) < 0.05 and abs(after / -1.2e6 - 1) < 0.05,
+               (t_knee, before, after)))
 ok = True
 for text, good, value in checks:
     print(f"{'ok    ' if good else 'FAILED'} {text}: {value}")

@@ -14,6 +14,7 @@ known only to the band where the open cavity is within 1 % of its largest (WIDES
 import argparse
 import csv
 import functools
+import math
 import os
 import sys
 
@@ -42,6 +43,10 @@ SEAL_TO_BODY_SPREAD_D = 0.75
 # against a noise of 20-50 Pa in the 0.2 ms mean at D/40) noise alone rises by under 1 x (the spinning
 # cases: 0.0-0.1 x; test/water_entry_phases_check.py, 40 noise samples).
 REBOUND_NOISE = 3.0
+# How many times the bottom pressure's decay slows at its inflection (water_entry.pressure_kink): the
+# circle's 47.9, 40.4 and 22.3-fold at D/20, 28, 40 (the slope before the knee follows the impact's
+# peak, whose width is set by the spacing: 88, 74, 30 kPa/ms), so it is known to 0.69 of its mean.
+KNEE_FOLD_SPREAD = 0.69
 # The fluid's kinetic-energy minimum between separation and seal, as a fraction of its peak before it:
 # the circle's is 0.310, 0.281 and 0.257 at D/20, 28, 40 (falling with dx), so it is known to 0.053.
 KE_DIP_SPREAD = 0.053
@@ -165,6 +170,22 @@ def main():
         return all(seen[c] == (c in ("ar1.2", "ar1.5")) for c in SHAPES), rebound_text(SHAPES, (0.0005, 0.007))
     statement("The bottom pressure passes a minimum and rises again for aspect ratios above 1 (figure 4)", SHAPES,
               minimum_above_1, histories=True)
+
+    def sharper_knee_low_ar():
+        # How many times the decay's slope falls at the inflection (water_entry.pressure_kink); "more
+        # remarkable for low aspect ratios": this falls along the aspect ratio. A slope that rises
+        # after the knee has fallen without bound.
+        fold, parts = {}, []
+        for c in SHAPES:
+            knee, before, after = water_entry.pressure_kink(runs[c][0]["time"], runs[c][0]["p_probe"])
+            fold[c] = before / after if after < 0 else math.inf
+            parts.append(f"{c} {-before / 1e6:.1f} -> {-after / 1e6:.2f} kPa/ms at {knee * 1e3:.2f} ms ({fold[c]:.1f}-fold)")
+        return rising([fold[c] for c in reversed(SHAPES)], KNEE_FOLD_SPREAD), (
+            "the bottom pressure's decay, its slope before and after the knee of a broken line fitted over "
+            f"{water_entry.KINK_WINDOW[0] * 1e3:g}-{water_entry.KINK_WINDOW[1] * 1e3:g} ms: " + ", ".join(parts)
+            + f" (spread {KNEE_FOLD_SPREAD:.0%})")
+    statement("The inflection after the impact is more remarkable for low aspect ratios (figure 4)", SHAPES,
+              sharper_knee_low_ar, histories=True)
 
     spins = ["spin200", "spin157", "circle"]  # the fastest spin first: the numbers below rise along it
 
