@@ -24,8 +24,9 @@ reach at least the checkpoint's step, and plunge drops the rows past it when it 
 checkout path: the command names the binary and the output folder by their full paths) and it says
 "running (resumed)". It refuses a case whose folder there holds a checkpoint at the parked step or
 later, a finished case, and a checkout whose C++ sources (core, physics, solvers, io) differ from
-those that ran it, since the resumed steps would be another plunge's (--force does it anyway). Exits non-zero, naming the case and the file, when
-a case cannot be parked or put back; the others are still done.
+those that ran it, since the resumed steps would be another plunge's (--force does it anyway).
+Exits non-zero, naming the case and the file, when a case cannot be parked or put back; the others
+are still done.
 """
 import argparse
 import datetime

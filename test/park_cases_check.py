@@ -36,10 +36,10 @@ def check(what, good, detail=""):
     ok = ok and good
 
 
-def study(folder, **popen):
+def study(folder):
     cmd = [sys.executable, os.path.join(scripts, "study.py"), os.path.join(here, "data", "entry.study.xml"),
            "--only", "circle", "--threads", "1", "--output", folder, "--plunge", plunge]
-    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, **popen)
+    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 
 
 def park(*args):
