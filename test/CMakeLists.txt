@@ -357,6 +357,10 @@ set_tests_properties(verify:cylinder_entry-study-ranks PROPERTIES LABELS verific
 # own Sets; unknown groups and entries that are not PATH=VALUE are refused.
 add_test(NAME unit:study-set-groups COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_set_groups_check.py)
 set_tests_properties(unit:study-set-groups PROPERTIES LABELS unit)
+# scripts/cavity_wall.py (the cavity wall's undulation and the water broken off it) on made-up
+# snapshots: straight walls, walls waving by 0.1 D, a drop inside the cavity.
+add_test(NAME unit:cavity-wall COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cavity_wall_check.py)
+set_tests_properties(unit:cavity-wall PROPERTIES LABELS unit)
 # What the study's summary says of a failed case (scripts/study.py failure_message), on one process and on ranks.
 add_test(NAME unit:study-failure-message COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_failure_message_check.py)
 set_tests_properties(unit:study-failure-message PROPERTIES LABELS unit)

@@ -1,0 +1,159 @@
+#!/usr/bin/python3
+"""The cavity's wall in 2D snapshots: how much it undulates, and how much water has broken off it.
+
+    cavity_wall.py CASE_DIR [CASE_DIR ...] [--every-ms T] [--plot FILE.png] [--csv FILE.csv]
+
+The paper (section 4.3, figures 13-15): "as the density increases, the undulations on the surface of
+the cavity are more pronounced and lead to filament-like breakup of the free surface". Per snapshot
+of a run folder (particles_*.h5, with its scene.resolved.xml):
+  - the water: the cells of a grid one spacing (dx) wide whose centre lies within WATER_REACH dx of a
+    fluid particle (on the hexagonal lattice no point of the water is farther than dx / sqrt(3) =
+    0.58 dx from one, so the pool has no holes);
+  - the wall: in each row of cells between the body's top and the undisturbed surface, with
+    MARGIN_D of each left out, whose cell on the body's vertical line is air, the first water cell
+    to either side of that line;
+  - the undulation: the rms of each wall's x about the straight line fitted to it within D / 2 of
+    each row's height, both walls together [D]: the wall's waves shorter than about D, not its
+    slope or slow widening (none where the wall is less than D high);
+  - the pieces: water not connected to the pool (8-connected cells) whose centre is below the
+    surface and within 3 D of the body's line, with at least MIN_PIECE particles: drops and
+    filaments shed by the cavity's wall. Their number and their water's area [D^2].
+Prints one row per snapshot (time, rows measured, undulation in D and in dx, pieces, their area).
+--every-ms keeps snapshots that many ms apart; --csv writes the rows (with the case's name);
+--plot draws the undulation and the pieces against time, one curve per case.
+"""
+import argparse
+import csv
+import os
+import sys
+
+import numpy as np
+from scipy import ndimage
+from scipy.spatial import cKDTree
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import validation_common as vc  # noqa: E402
+import water_entry  # noqa: E402
+
+WATER_REACH = 0.75  # [dx] a cell is water within this of a fluid particle
+MARGIN_D = 0.25  # [D] rows this close to the body's top or the surface are not wall
+MIN_PIECE = 3  # particles: a lone particle off the wall is not a piece
+FLUID, BODY = 0, 2  # particle kinds (io/Snapshot.hpp)
+
+
+def wall_residual(xs, y, window):
+    """Each x less the straight line fitted to the wall's points within window / 2 of its height
+    (a running linear fit: the wall's slope and slow widening are not undulation)."""
+    out = np.empty_like(xs)
+    for i, yi in enumerate(y):
+        near = np.abs(y - yi) <= 0.5 * window
+        slope, offset = np.polyfit(y[near], xs[near], 1) if near.sum() > 2 else (0.0, xs[near].mean())
+        out[i] = xs[i] - (slope * yi + offset)
+    return out
+
+
+def measure(x, kind, dx, D, surface=0.0):
+    """The wall's undulation [D], its rows, and the pieces (number, area [D^2]) of one 2D snapshot:
+    x (n x 2 positions), kind (n: 0 fluid, 1 wall, 2 body)."""
+    body = x[kind == BODY]
+    cx, top = float(body[:, 0].mean()), float(body[:, 1].max())
+    fluid = x[kind == FLUID]
+    lo = fluid.min(axis=0) - 2 * dx
+    shape = np.ceil((fluid.max(axis=0) + 2 * dx - lo) / dx).astype(int)
+    centres = lo + dx * (np.stack(np.meshgrid(np.arange(shape[0]), np.arange(shape[1]), indexing="ij"), -1) + 0.5)
+    dist, _ = cKDTree(fluid).query(centres.reshape(-1, 2), distance_upper_bound=WATER_REACH * dx)
+    water = np.isfinite(dist).reshape(shape)
+
+    # The wall, row by row (index j: y = lo[1] + (j + 0.5) dx), out from the body's line at column i0.
+    i0 = int((cx - lo[0]) // dx)
+    rows = [j for j in range(shape[1])
+            if top + MARGIN_D * D < lo[1] + (j + 0.5) * dx < surface - MARGIN_D * D and not water[i0, j]]
+    walls = []
+    for side in (-1, 1):
+        xs = []
+        for j in rows:
+            cols = np.arange(i0, -1, -1) if side < 0 else np.arange(i0, shape[0])
+            hit = np.nonzero(water[cols, j])[0]
+            xs.append(lo[0] + (cols[hit[0]] + 0.5) * dx if len(hit) else np.nan)
+        walls.append(np.array(xs))
+    y = lo[1] + (np.array(rows) + 0.5) * dx
+    residual = [wall_residual(xs[np.isfinite(xs)], y[np.isfinite(xs)], D) for xs in walls]
+    residual = np.concatenate(residual)
+    undulation = float(np.sqrt(np.mean(residual ** 2))) if len(rows) * dx >= D else float("nan")
+
+    # The pieces: components of the water but the pool (the largest), near the cavity.
+    labels, n = ndimage.label(water, structure=np.ones((3, 3)))
+    if n == 0:
+        return undulation, len(rows), 0, 0.0
+    sizes = np.bincount(labels.ravel())[1:]
+    pool = int(np.argmax(sizes)) + 1
+    counts = np.bincount(labels[tuple(np.floor((fluid - lo) / dx).astype(int).T)], minlength=n + 1)  # particles
+    pieces, area = 0, 0.0
+    for k in range(1, n + 1):
+        if k == pool or counts[k] < MIN_PIECE:
+            continue
+        ii, jj = np.nonzero(labels == k)
+        px, py = lo[0] + (ii.mean() + 0.5) * dx, lo[1] + (jj.mean() + 0.5) * dx
+        if py < surface and abs(px - cx) < 3 * D:
+            pieces += 1
+            area += len(ii) * dx * dx / (D * D)
+    return undulation / D, len(rows), pieces, area
+
+
+def case_rows(case_dir, every_ms=0.0):
+    s = water_entry.scene_values(case_dir)
+    if s["dim"] != 2:
+        raise SystemExit(f"{case_dir}: a 3D run; cavity_wall.py measures 2D snapshots")
+    out, last = [], -np.inf
+    for path in vc.snapshot_paths(case_dir):
+        d = vc.load_snapshot(path)
+        if d["time"] <= 0 or d["time"] * 1e3 < last + every_ms - 1e-9:
+            continue
+        last = d["time"] * 1e3
+        und, rows, pieces, area = measure(d["position"][:, :2], d["kind"], s["dx"], s["D"], s["surface"])
+        out.append({"case": os.path.basename(os.path.normpath(case_dir)), "time": d["time"], "rows": rows,
+                    "undulation_D": und, "undulation_dx": und * s["D"] / s["dx"], "pieces": pieces,
+                    "pieces_area_D2": area})
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("cases", nargs="+")
+    ap.add_argument("--every-ms", type=float, default=0.0)
+    ap.add_argument("--csv")
+    ap.add_argument("--plot")
+    a = ap.parse_args()
+    every = []
+    for case in a.cases:
+        rows = case_rows(case, a.every_ms)
+        print(f"{case}:\n  t [ms]  rows  undulation [D]  [dx]  pieces  their area [D^2]")
+        for r in rows:
+            print(f"  {r['time'] * 1e3:6.1f}  {r['rows']:4d}  {r['undulation_D']:14.4f}  {r['undulation_dx']:4.2f}  "
+                  f"{r['pieces']:6d}  {r['pieces_area_D2']:.4f}")
+        every += rows
+    if a.csv:
+        with open(a.csv, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(every[0]))
+            w.writeheader()
+            w.writerows(every)
+    if a.plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, axs = plt.subplots(1, 2, figsize=(10, 3.8))
+        for name in dict.fromkeys(r["case"] for r in every):
+            rs = [r for r in every if r["case"] == name]
+            t = [r["time"] * 1e3 for r in rs]
+            axs[0].plot(t, [r["undulation_D"] for r in rs], label=name)
+            axs[1].plot(t, [r["pieces"] for r in rs], label=name)
+        axs[0].set_ylabel("cavity wall's undulation (rms about its 1 D mean) / D")
+        axs[1].set_ylabel("pieces of water off the wall")
+        for ax in axs:
+            ax.set_xlabel("t [ms]")
+        vc.save_figure(fig, a.plot)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
