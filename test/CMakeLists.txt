@@ -302,10 +302,10 @@ add_test(NAME verify:cylinder_entry-study
 set_tests_properties(verify:cylinder_entry-study PROPERTIES LABELS verification TIMEOUT 600 FIXTURES_SETUP entry_study)
 # A study case parked (scripts/park_cases.py), its run folder deleted as on a new machine, put back
 # and resumed: the same histories as resumed from plunge's own checkpoint, and within the solver's
-# tolerance of the case run without a break.
+# tolerance of the case run without a break, on one process and on 2 MPI ranks.
 add_test(NAME verify:study-park-case
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/park_cases_check.py $<TARGET_FILE:plunge>)
-set_tests_properties(verify:study-park-case PROPERTIES LABELS verification TIMEOUT 600)
+set_tests_properties(verify:study-park-case PROPERTIES LABELS verification TIMEOUT 600 PROCESSORS 2)
 # The entry scene's lattice, kernel and h keep the water's rows from sliding under pressure (the row
 # model, examples/hydrostatic_tank/sliding_modes.py --ideal): the square lattice with Wendland C2 at
 # h = 1.5 dx, which slid along the tank's walls at D/40 and blew spin157 up, is caught. A guard that

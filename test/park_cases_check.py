@@ -7,7 +7,8 @@ the same interrupted case resumed from plunge's own checkpoint: parking changes 
 case run without a break the body's histories may differ only as a restart between two
 preconditioner set-ups makes them (README, "Preconditioner Reuse"): by the solver's tolerance per
 step after the restart, relative to each quantity's largest value (positions, velocities and forces
-as vectors). The parked checkpoint must be smaller than plunge's; putting a case back over a
+as vectors), also when it is put back once more and resumed on 2 MPI ranks. The parked checkpoint
+must be smaller than plunge's; putting a case back over a
 checkpoint at the same step, or into a checkout whose C++ sources differ from those that ran it,
 must be refused.
 Usage: park_cases_check.py PLUNGE. Exits non-zero on a miss."""
@@ -36,9 +37,9 @@ def check(what, good, detail=""):
     ok = ok and good
 
 
-def study(folder):
+def study(folder, *more):
     cmd = [sys.executable, os.path.join(scripts, "study.py"), os.path.join(here, "data", "entry.study.xml"),
-           "--only", "circle", "--threads", "1", "--output", folder, "--plunge", plunge]
+           "--only", "circle", "--threads", "1", "--output", folder, "--plunge", plunge] + list(more)
     return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 
 
@@ -117,12 +118,26 @@ check("diagnostics as resumed from plunge's checkpoint (but the timings)",
 # Against the uninterrupted run: the restart's own difference, bounded by the solver's tolerance.
 scene = open(os.path.join(case, "scene.resolved.xml")).read()
 tol = float(re.search(r'name="Convergence Tolerance" type="double" value="([^"]+)"', scene).group(1))
-a, b = (rows(os.path.join(d, "bodies.csv")) for d in (os.path.join(ref, "cases", "circle"), case))
 bound = (steps - stopped.get("step", steps)) * tol
-for group in (("x", "y"), ("vx", "vy"), ("fx", "fy"), ("wz",), ("tz",), ("p_probe",)):
-    size = max(math.hypot(*(float(r[k]) for k in group)) for r in a)
-    diff = max(math.hypot(*(float(r[k]) - float(s[k]) for k in group)) for r, s in zip(a, b))
-    check(f"{', '.join(group)} as without a break", len(a) == len(b) and diff <= bound * size,
-          f"largest difference {diff / size:.2g} of its largest value (bound {bound:.2g}),")
+
+
+def as_without_a_break(how):
+    a, b = (rows(os.path.join(d, "bodies.csv")) for d in (os.path.join(ref, "cases", "circle"), case))
+    for group in (("x", "y"), ("vx", "vy"), ("fx", "fy"), ("wz",), ("tz",), ("p_probe",)):
+        size = max(math.hypot(*(float(r[k]) for k in group)) for r in a)
+        diff = max(math.hypot(*(float(r[k]) - float(s[k]) for k in group)) for r, s in zip(a, b))
+        check(f"{', '.join(group)} as without a break{how}", len(a) == len(b) and diff <= bound * size,
+              f"largest difference {diff / size:.2g} of its largest value (bound {bound:.2g}),")
+
+
+as_without_a_break("")
+# Put back once more and resumed on 2 MPI ranks: plunge reads the compressed checkpoint there too.
+shutil.rmtree(case)
+os.remove(log)
+p = park("unpark", parked, "circle", "--into", run)
+text = study(run, "--ranks", "2").communicate()[0]
+check("resumed on 2 ranks and finished", p.returncode == 0 and "circle: running (resumed)" in text
+      and "circle: ok" in text)
+as_without_a_break(", on 2 ranks")
 print(out) if not ok else shutil.rmtree(out)
 sys.exit(0 if ok else 1)
