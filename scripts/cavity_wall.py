@@ -9,14 +9,14 @@ of a run folder (particles_*.h5, with its scene.resolved.xml):
   - the water: the cells of a grid one spacing (dx) wide whose centre lies within WATER_REACH dx of a
     fluid particle (on the hexagonal lattice no point of the water is farther than dx / sqrt(3) =
     0.58 dx from one, so the pool has no holes);
+  - the pool: the largest 8-connected body of water cells;
   - the wall: in each row of cells between the body's top and the undisturbed surface, with
-    MARGIN_D of each left out, whose cell on the body's vertical line is air, the first water cell
+    MARGIN_D of each left out, whose cell on the body's vertical line is air, the pool's first cell
     to either side of that line;
   - the undulation: the rms of each wall's x about the straight line fitted to it within D / 2 of
     each row's height, both walls together [D]: the wall's waves shorter than about D, not its
     slope or slow widening (none where the wall is less than D high);
-  - the pieces: water not connected to the pool (8-connected cells) whose centre is below the
-    surface and within 3 D of the body's line, with at least MIN_PIECE particles: drops and
+  - the pieces: water not connected to the pool, whose centre is below the surface and within 3 D of the body's line, with at least MIN_PIECE particles: drops and
     filaments shed by the cavity's wall. Their number and their water's area [D^2].
 Prints one row per snapshot (time, rows measured, undulation in D and in dx, pieces, their area).
 --every-ms keeps snapshots that many ms apart; --csv writes the rows (with the case's name);
@@ -64,33 +64,33 @@ def measure(x, kind, dx, D, surface=0.0):
     dist, _ = cKDTree(fluid).query(centres.reshape(-1, 2), distance_upper_bound=WATER_REACH * dx)
     water = np.isfinite(dist).reshape(shape)
 
-    # The wall, row by row (index j: y = lo[1] + (j + 0.5) dx), out from the body's line at column i0.
+    # The pool: the largest 8-connected body of water cells; the rest are pieces broken off.
+    labels, n = ndimage.label(water, structure=np.ones((3, 3)))
+    pool_label = int(np.argmax(np.bincount(labels.ravel())[1:])) + 1
+    pool = labels == pool_label
+
+    # The wall, row by row (index j: y = lo[1] + (j + 0.5) dx): the pool's first cell out from the
+    # body's line (column i0) to either side, in the rows where that line is air.
     i0 = int((cx - lo[0]) // dx)
     rows = [j for j in range(shape[1])
             if top + MARGIN_D * D < lo[1] + (j + 0.5) * dx < surface - MARGIN_D * D and not water[i0, j]]
     walls = []
     for side in (-1, 1):
+        cols = np.arange(i0, -1, -1) if side < 0 else np.arange(i0, shape[0])
         xs = []
         for j in rows:
-            cols = np.arange(i0, -1, -1) if side < 0 else np.arange(i0, shape[0])
-            hit = np.nonzero(water[cols, j])[0]
+            hit = np.nonzero(pool[cols, j])[0]
             xs.append(lo[0] + (cols[hit[0]] + 0.5) * dx if len(hit) else np.nan)
         walls.append(np.array(xs))
     y = lo[1] + (np.array(rows) + 0.5) * dx
-    residual = [wall_residual(xs[np.isfinite(xs)], y[np.isfinite(xs)], D) for xs in walls]
-    residual = np.concatenate(residual)
+    residual = np.concatenate([wall_residual(xs[np.isfinite(xs)], y[np.isfinite(xs)], D) for xs in walls])
     undulation = float(np.sqrt(np.mean(residual ** 2))) if len(rows) * dx >= D else float("nan")
 
-    # The pieces: components of the water but the pool (the largest), near the cavity.
-    labels, n = ndimage.label(water, structure=np.ones((3, 3)))
-    if n == 0:
-        return undulation, len(rows), 0, 0.0
-    sizes = np.bincount(labels.ravel())[1:]
-    pool = int(np.argmax(sizes)) + 1
+    # The pieces: the other components, near the cavity, with enough particles.
     counts = np.bincount(labels[tuple(np.floor((fluid - lo) / dx).astype(int).T)], minlength=n + 1)  # particles
     pieces, area = 0, 0.0
     for k in range(1, n + 1):
-        if k == pool or counts[k] < MIN_PIECE:
+        if k == pool_label or counts[k] < MIN_PIECE:
             continue
         ii, jj = np.nonzero(labels == k)
         px, py = lo[0] + (ii.mean() + 0.5) * dx, lo[1] + (jj.mean() + 0.5) * dx
