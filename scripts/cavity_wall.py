@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The cavity's wall in 2D snapshots: how much it undulates, and how much water has broken off it.
 
-    cavity_wall.py CASE_DIR [CASE_DIR ...] [--every-ms T] [--plot FILE.png] [--csv FILE.csv]
+    cavity_wall.py CASE_DIR [CASE_DIR ...] [--plot FILE.png]
 
 The paper (section 4.3, figures 13-15): "as the density increases, the undulations on the surface of
 the cavity are more pronounced and lead to filament-like breakup of the free surface". Per snapshot
@@ -18,15 +18,19 @@ of a run folder (particles_*.h5, with its scene.resolved.xml):
     slope or slow widening (none where the wall is less than D high);
   - the pieces: water not connected to the pool, whose centre is below the surface and within 3 D of the body's line, with at least MIN_PIECE particles: drops and
     filaments shed by the cavity's wall. Their number and their water's area [D^2].
-Prints one row per snapshot (time, rows measured, undulation in D and in dx, pieces, their area).
---every-ms keeps snapshots that many ms apart; --csv writes the rows (with the case's name);
---plot draws the undulation and the pieces against time, one curve per case.
+The rows (time, rows of wall measured, undulation in D and in dx, pieces, their area) go to the
+case's cavity_wall.csv, which keeps the rows of snapshots since deleted: each run measures only
+the snapshots it lacks (scripts/study.py, as each case finishes; scripts/park_cases.py, before it
+parks a case without its snapshots). Prints the rows; --plot draws the undulation and the pieces
+against time, one curve per case.
 """
 import argparse
 import csv
+import glob
 import os
 import sys
 
+import h5py
 import numpy as np
 from scipy import ndimage
 from scipy.spatial import cKDTree
@@ -100,54 +104,73 @@ def measure(x, kind, dx, D, surface=0.0):
     return undulation / D, len(rows), pieces, area
 
 
-def case_rows(case_dir, every_ms=0.0):
+HISTORY = "cavity_wall.csv"  # in the case's folder, a row per snapshot
+FIELDS = ("time", "rows", "undulation_D", "undulation_dx", "pieces", "pieces_area_D2")
+
+
+def history(case_dir, update=True):
+    """The rows of CASE_DIR/cavity_wall.csv (plain, or gzipped where a study kept it), one per
+    snapshot in time order. With update, the snapshots there that it lacks are measured and the file
+    is written again: rows of snapshots since gone (a case parked, scripts/park_cases.py) are kept.
+    None for a 3D run."""
     s = water_entry.scene_values(case_dir)
     if s["dim"] != 2:
-        raise SystemExit(f"{case_dir}: a 3D run; cavity_wall.py measures 2D snapshots")
-    out, last = [], -np.inf
-    for path in vc.snapshot_paths(case_dir):
-        d = vc.load_snapshot(path)
-        if d["time"] <= 0 or d["time"] * 1e3 < last + every_ms - 1e-9:
+        return None
+    rows = []
+    for name in (HISTORY, HISTORY + ".gz"):
+        if os.path.exists(os.path.join(case_dir, name)):
+            with vc.open_text(os.path.join(case_dir, name)) as f:
+                rows = [{k: (int(v) if k in ("rows", "pieces") else float(v)) for k, v in r.items()}
+                        for r in csv.DictReader(f)]
+            break
+    known = [r["time"] for r in rows]
+    paths = glob.glob(os.path.join(case_dir, "particles_*.h5")) if update else []
+    new = []
+    for path in paths:
+        with h5py.File(path, "r") as f:
+            t = float(f.attrs["time"])
+        if t <= 0 or any(abs(t - k) <= 1e-12 for k in known):
             continue
-        last = d["time"] * 1e3
-        und, rows, pieces, area = measure(d["position"][:, :2], d["kind"], s["dx"], s["D"], s["surface"])
-        out.append({"case": os.path.basename(os.path.normpath(case_dir)), "time": d["time"], "rows": rows,
-                    "undulation_D": und, "undulation_dx": und * s["D"] / s["dx"], "pieces": pieces,
-                    "pieces_area_D2": area})
-    return out
+        d = vc.load_snapshot(path)
+        und, n, pieces, area = measure(d["position"][:, :2], d["kind"], s["dx"], s["D"], s["surface"])
+        new.append({"time": d["time"], "rows": n, "undulation_D": und, "undulation_dx": und * s["D"] / s["dx"],
+                    "pieces": pieces, "pieces_area_D2": area})
+    rows = sorted(rows + new, key=lambda r: r["time"])
+    if new:
+        tmp = os.path.join(case_dir, HISTORY + ".tmp")
+        with open(tmp, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=FIELDS)
+            w.writeheader()
+            w.writerows({k: repr(v) for k, v in r.items()} for r in rows)
+        os.replace(tmp, os.path.join(case_dir, HISTORY))
+    return rows
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("cases", nargs="+")
-    ap.add_argument("--every-ms", type=float, default=0.0)
-    ap.add_argument("--csv")
     ap.add_argument("--plot")
     a = ap.parse_args()
-    every = []
+    curves = {}
     for case in a.cases:
-        rows = case_rows(case, a.every_ms)
+        rows = history(case)
+        if rows is None:
+            raise SystemExit(f"{case}: a 3D run; cavity_wall.py measures 2D snapshots")
         print(f"{case}:\n  t [ms]  rows  undulation [D]  [dx]  pieces  their area [D^2]")
         for r in rows:
             print(f"  {r['time'] * 1e3:6.1f}  {r['rows']:4d}  {r['undulation_D']:14.4f}  {r['undulation_dx']:4.2f}  "
                   f"{r['pieces']:6d}  {r['pieces_area_D2']:.4f}")
-        every += rows
-    if a.csv:
-        with open(a.csv, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=list(every[0]))
-            w.writeheader()
-            w.writerows(every)
+        curves[os.path.basename(os.path.normpath(case))] = rows
     if a.plot:
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         fig, axs = plt.subplots(1, 2, figsize=(10, 3.8))
-        for name in dict.fromkeys(r["case"] for r in every):
-            rs = [r for r in every if r["case"] == name]
-            t = [r["time"] * 1e3 for r in rs]
-            axs[0].plot(t, [r["undulation_D"] for r in rs], label=name)
-            axs[1].plot(t, [r["pieces"] for r in rs], label=name)
-        axs[0].set_ylabel("cavity wall's undulation (rms about its 1 D mean) / D")
+        for name, rows in curves.items():
+            t = [r["time"] * 1e3 for r in rows]
+            axs[0].plot(t, [r["undulation_D"] for r in rows], label=name)
+            axs[1].plot(t, [r["pieces"] for r in rows], label=name)
+        axs[0].set_ylabel("cavity wall's undulation / D")
         axs[1].set_ylabel("pieces of water off the wall")
         for ax in axs:
             ax.set_xlabel("t [ms]")

@@ -21,6 +21,7 @@ import shutil
 import sys
 
 HISTORIES = ("scene.resolved.xml", "bodies.csv", "diagnostics.csv", "cavity.csv")
+MEASURED = ("cavity_wall.csv",)  # kept too where present (scripts/cavity_wall.py: 2D runs with snapshots)
 
 
 def read_summary(path):
@@ -87,7 +88,7 @@ def keep_case(case_dir, row, columns, archive, order=()):
     name = row["case"]
     target = os.path.join(archive, "cases", name)
     os.makedirs(target, exist_ok=True)
-    for h in HISTORIES:
+    for h in HISTORIES + tuple(m for m in MEASURED if os.path.exists(os.path.join(case_dir, m))):
         with open(os.path.join(case_dir, h), "rb") as src, gzip.open(os.path.join(target, h + ".gz"), "wb") as dst:
             shutil.copyfileobj(src, dst)
     names = [r["case"] for r in kept]

@@ -16,7 +16,9 @@ be committed):
   - parked.json: the checkpoint's step, time and particle count, when it was parked, and the
     checkout whose plunge ran it: its commit (git HEAD) and the hash of its C++ sources' changes
     against that commit.
-Snapshots are not parked (GBs): the resumed run's particles.xmf lists those written after it.
+Snapshots are not parked (GBs): what scripts/cavity_wall.py measures of them is, in the case's
+cavity_wall.csv (brought up to date first); the resumed run's particles.xmf lists those written
+after it.
 The checkpoint is copied first, so a case parked while it runs is consistent too: its histories
 reach at least the checkpoint's step, and plunge drops the rows past it when it resumes.
 
@@ -41,7 +43,10 @@ import sys
 import h5py
 import numpy as np
 
-GZIPPED = ("diagnostics.csv", "bodies.csv", "cavity.csv", "scene.resolved.xml", "particles.xmf")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import cavity_wall  # noqa: E402
+
+GZIPPED = ("diagnostics.csv", "bodies.csv", "cavity.csv", "scene.resolved.xml", "particles.xmf", cavity_wall.HISTORY)
 CHECKPOINT, COMMAND, MANIFEST = "checkpoint.h5", "study_command.json", "parked.json"
 SOURCES = ("core", "physics", "solvers", "io")  # what plunge is built from
 REPO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
@@ -130,6 +135,7 @@ def park(study_dir, name, park_dir):
     if os.path.exists(os.path.join(case, "study_case.json")):
         raise RuntimeError(f"{name} has finished ({os.path.join(case, 'study_case.json')}): keep it with "
                            "scripts/keep_histories.py instead")
+    cavity_wall.history(case)  # its snapshots measured: they are not parked
     into = os.path.join(park_dir, name)
     tmp = into + ".tmp"
     shutil.rmtree(tmp, ignore_errors=True)

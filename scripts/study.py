@@ -39,7 +39,8 @@ fixed times, seal time/depth/type, energy transferred at the seal, the phases' t
 collapse and its pressure pulse; run_time_s, the wall time of the case's last
 run, and step_time_s, its steps' own times summed over every step, also those run before a resume),
 figures/QUANTITY.png (one curve per case), figures/energy_NAME.png (energies with the entry's
-phases marked) and figures/strip_NAME.png (particles at the phases).
+phases marked) and figures/strip_NAME.png (particles at the phases); and into each 2D case's folder
+cavity_wall.csv (scripts/cavity_wall.py: the cavity wall's undulation and break-up per snapshot).
 """
 import argparse
 import csv
@@ -56,6 +57,7 @@ import xml.etree.ElementTree as ET
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import validation_common as vc  # noqa: E402
+import cavity_wall  # noqa: E402
 import keep_histories  # noqa: E402
 import water_entry  # noqa: E402
 
@@ -315,6 +317,7 @@ def summary_row(c):
     analysed = None
     if c.status == "ok":
         try:
+            cavity_wall.history(c.dir)  # the snapshots' cavity wall, into cavity_wall.csv (2D)
             fields, analysed = measured_fields(c.dir)
             row.update(fields)
         except Exception as e:  # a broken output is reported like a failed run

@@ -11,7 +11,8 @@
   - no energy is created: from step 1 on, the fluid's kinetic + potential energy gained never exceeds
     the body's kinetic + potential energy lost (by more than 1e-6 of the entry kinetic energy).
   - the figures are written: a comparison plot per quantity, the circle's energies and its strip
-    (PNGs newer than the run), none for the failed case.
+    (PNGs newer than the run), none for the failed case;
+  - the cavity wall is measured in every snapshot after t = 0 (cavity_wall.csv) and kept.
 Usage: entry_study_check.py STUDY_DIR SECOND_RUN_LOG"""
 import csv
 import math
@@ -79,4 +80,12 @@ for name in expected:
 print("figures: " + (", ".join(bad) if bad else f"all {len(expected)} written"))
 ok &= vc.check("figures missing or not PNG", float(len(bad)), 0.5)
 ok &= vc.check("figures of the failed case", float(len([f for f in os.listdir(figures) if "too_thin" in f])), 0.5)
+
+# The cavity wall (scripts/cavity_wall.py), a row per snapshot after t = 0 in the case's
+# cavity_wall.csv, and kept with the histories by --keep (the archive beside the study folder).
+snaps = [f for f in os.listdir(case) if f.startswith("particles_") and f.endswith(".h5")]
+walls = vc.read_csv(os.path.join(case, "cavity_wall.csv"))
+ok &= vc.check("cavity_wall.csv rows against snapshots after t = 0", abs(len(walls["time"]) - (len(snaps) - 1)), 0.5)
+ok &= vc.check("cavity_wall.csv kept", 0.0 if os.path.isfile(os.path.join(out + ".kept", "cases", "circle",
+                                                                            "cavity_wall.csv.gz")) else 1.0, 0.5)
 sys.exit(0 if ok else 1)

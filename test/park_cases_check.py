@@ -2,7 +2,8 @@
 """scripts/park_cases.py across a change of machine: the circle of test/data/entry.study.xml is
 interrupted half-way (SIGINT to the study driver), parked, its run folder deleted (as on a new
 machine), put back and resumed by running the study's command again. It must end with the same
-bodies.csv and cavity.csv, byte for byte, and the same diagnostics (all but the timing columns) as
+bodies.csv, cavity.csv and cavity_wall.csv (whose rows of the snapshots before the park were
+measured when it was parked), byte for byte, and the same diagnostics (all but the timing columns) as
 the same interrupted case resumed from plunge's own checkpoint: parking changes nothing. Against the
 case run without a break the body's histories may differ only as a restart between two
 preconditioner set-ups makes them (README, "Preconditioner Reuse"): by the solver's tolerance per
@@ -108,7 +109,7 @@ check("put back", p.returncode == 0 and os.path.isfile(os.path.join(case, "check
 
 text = study(run).communicate()[0]
 check("resumed and finished", "circle: running (resumed)" in text and "circle: ok" in text)
-for f in ("bodies.csv", "cavity.csv"):
+for f in ("bodies.csv", "cavity.csv", "cavity_wall.csv"):  # the last: its early rows from snapshots since gone
     a, b = os.path.join(direct, f), os.path.join(case, f)
     check(f"{f} as resumed from plunge's checkpoint", os.path.isfile(b) and open(a).read() == open(b).read())
 timing = [k for k in open(os.path.join(case, "diagnostics.csv")).readline().strip().split(",") if k.startswith("t_")]
