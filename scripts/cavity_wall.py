@@ -16,8 +16,9 @@ of a run folder (particles_*.h5, with its scene.resolved.xml):
   - the undulation: the rms of each wall's x about the straight line fitted to it within D / 2 of
     each row's height, both walls together [D]: the wall's waves shorter than about D, not its
     slope or slow widening (none where the wall is less than D high);
-  - the pieces: water not connected to the pool, whose centre is below the surface and within 3 D of the body's line, with at least MIN_PIECE particles: drops and
-    filaments shed by the cavity's wall. Their number and their water's area [D^2].
+  - the pieces: water not connected to the pool, whose centre is below the surface and within 3 D
+    of the body's line, with at least MIN_PIECE particles: drops and filaments shed by the cavity's
+    wall. Their number and their water's area [D^2].
 The rows (time, rows of wall measured, undulation in D and in dx, pieces, their area) go to the
 case's cavity_wall.csv, which keeps the rows of snapshots since deleted: each run measures only
 the snapshots it lacks (scripts/study.py, as each case finishes; scripts/park_cases.py, before it
@@ -90,29 +91,28 @@ def measure(x, kind, dx, D, surface=0.0):
     residual = np.concatenate([wall_residual(xs[np.isfinite(xs)], y[np.isfinite(xs)], D) for xs in walls])
     undulation = float(np.sqrt(np.mean(residual ** 2))) if len(rows) * dx >= D else float("nan")
 
-    # The pieces: the other components, near the cavity, with enough particles.
-    counts = np.bincount(labels[tuple(np.floor((fluid - lo) / dx).astype(int).T)], minlength=n + 1)  # particles
-    pieces, area = 0, 0.0
-    for k in range(1, n + 1):
-        if k == pool_label or counts[k] < MIN_PIECE:
-            continue
-        ii, jj = np.nonzero(labels == k)
-        px, py = lo[0] + (ii.mean() + 0.5) * dx, lo[1] + (jj.mean() + 0.5) * dx
-        if py < surface and abs(px - cx) < 3 * D:
-            pieces += 1
-            area += len(ii) * dx * dx / (D * D)
-    return undulation / D, len(rows), pieces, area
+    # The pieces: the other components, near the cavity, with enough particles. Per label, in one
+    # pass over the cells: its particles, its cells and its centre.
+    particles = np.bincount(labels[tuple(np.floor((fluid - lo) / dx).astype(int).T)], minlength=n + 1)
+    ii, jj = np.nonzero(labels)
+    k = labels[ii, jj]
+    cells = np.bincount(k, minlength=n + 1)
+    px = lo[0] + (np.bincount(k, ii, n + 1) / np.maximum(cells, 1) + 0.5) * dx
+    py = lo[1] + (np.bincount(k, jj, n + 1) / np.maximum(cells, 1) + 0.5) * dx
+    piece = (particles >= MIN_PIECE) & (py < surface) & (np.abs(px - cx) < 3 * D)
+    piece[[0, pool_label]] = False
+    return undulation / D, len(rows), int(piece.sum()), float(cells[piece].sum() * dx * dx / (D * D))
 
 
 HISTORY = "cavity_wall.csv"  # in the case's folder, a row per snapshot
 FIELDS = ("time", "rows", "undulation_D", "undulation_dx", "pieces", "pieces_area_D2")
 
 
-def history(case_dir, update=True):
+def history(case_dir):
     """The rows of CASE_DIR/cavity_wall.csv (plain, or gzipped where a study kept it), one per
-    snapshot in time order. With update, the snapshots there that it lacks are measured and the file
-    is written again: rows of snapshots since gone (a case parked, scripts/park_cases.py) are kept.
-    None for a 3D run."""
+    snapshot in time order. The snapshots there that it lacks are measured and the file is written
+    again: rows of snapshots since gone (a case parked, scripts/park_cases.py) are kept. None for a
+    3D run."""
     s = water_entry.scene_values(case_dir)
     if s["dim"] != 2:
         return None
@@ -124,9 +124,8 @@ def history(case_dir, update=True):
                         for r in csv.DictReader(f)]
             break
     known = [r["time"] for r in rows]
-    paths = glob.glob(os.path.join(case_dir, "particles_*.h5")) if update else []
     new = []
-    for path in paths:
+    for path in glob.glob(os.path.join(case_dir, "particles_*.h5")):
         with h5py.File(path, "r") as f:
             t = float(f.attrs["time"])
         if t <= 0 or any(abs(t - k) <= 1e-12 for k in known):

@@ -6,9 +6,10 @@
 A D/40 case of the paper's study takes more than an hour on one core, so its cases are run over
 several sessions, and a run folder (GBs of snapshots) does not last. What the study's comparisons
 read of a case is small: its scene.resolved.xml, bodies.csv, diagnostics.csv and cavity.csv
-(about 1.4 MB, 0.4 MB gzipped), and cavity_wall.csv where the study measured its snapshots. This copies them, gzipped, into ARCHIVE_DIR/cases/CASE/ and puts the
-case's row of STUDY_DIR/summary.csv into ARCHIVE_DIR/summary.csv (in the place of a row of that
-name, e.g. a pending one; the other rows kept). ARCHIVE_DIR then reads as a study folder: examples/cylinder_entry/compare.py and
+(about 1.4 MB, 0.4 MB gzipped), and cavity_wall.csv where the study measured its snapshots. This
+copies them, gzipped, into ARCHIVE_DIR/cases/CASE/ and puts the case's row of
+STUDY_DIR/summary.csv into ARCHIVE_DIR/summary.csv (in the place of a row of that name, e.g. a
+pending one; the other rows kept). ARCHIVE_DIR then reads as a study folder: examples/cylinder_entry/compare.py and
 scripts/water_entry.py open the .gz files where the plain ones are absent
 (validation_common.open_text). A case that is not "ok" in the study's summary is refused, as is
 one whose files are missing: nothing is written for it.

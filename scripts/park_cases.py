@@ -4,8 +4,8 @@
     park_cases.py park STUDY_DIR CASE [CASE ...] --into PARK_DIR
     park_cases.py unpark PARK_DIR CASE [CASE ...] --into STUDY_DIR [--force]
 
-A dense case of the paper's study in the 12 D x 18 D tank takes 5-6 h on one core: longer than a
-sitting, and its run folder does not outlive the machine it ran on. scripts/study.py resumes a case
+A dense case of the paper's study in the 12 D x 18 D tank takes about 4 h on one core: longer than
+a sitting, and its run folder does not outlive the machine it ran on. scripts/study.py resumes a case
 from STUDY_DIR/cases/NAME/checkpoint.h5 when the case's study_command.json holds the command the
 study would run now. `park` copies what that resume needs into PARK_DIR/NAME/ (a folder that can
 be committed):
