@@ -24,7 +24,8 @@ cavity's width scaled: the cavity wider with the aspect ratio AGREEs for widths 
 1.2 times the circle's, DISAGREEs with ar1.5's 0.9 times, and is UNRESOLVED with all equal. And
 their bottom pressures made up as broken lines whose slope falls 162, 54, 18, 6 and 2-fold at
 0.8 ms (ar0.5 to ar1.5): the knee sharper for low aspect ratios AGREEs, DISAGREEs with the folds
-reversed, and is UNRESOLVED with all 20-fold. And the fluid's kinetic energy made up as a peak at 5 ms, a minimum at 15 ms and a rise to 25 ms: with
+reversed, and is UNRESOLVED with all 20-fold. And the fluid's kinetic energy made up as a peak at
+5 ms, a minimum at 15 ms and a rise to 25 ms: with
 spin the minimum more pronounced AGREEs where the spinning cases dip deeper (minimum / peak 0.2
 and 0.1 against the circle's 0.3) and DISAGREEs where they dip less; after it the fluid's energy
 approaches the circle's AGREEs where their peaks are lower and their rises the circle's, and

@@ -3,15 +3,14 @@
 interrupted half-way (SIGINT to the study driver), parked, its run folder deleted (as on a new
 machine), put back and resumed by running the study's command again. It must end with the same
 bodies.csv, cavity.csv and cavity_wall.csv (whose rows of the snapshots before the park were
-measured when it was parked), byte for byte, and the same diagnostics (all but the timing columns) as
-the same interrupted case resumed from plunge's own checkpoint: parking changes nothing. Against the
-case run without a break the body's histories may differ only as a restart between two
-preconditioner set-ups makes them (README, "Preconditioner Reuse"): by the solver's tolerance per
-step after the restart, relative to each quantity's largest value (positions, velocities and forces
-as vectors), also when it is put back once more and resumed on 2 MPI ranks. The parked checkpoint
-must be smaller than plunge's; putting a case back over a
-checkpoint at the same step, or into a checkout whose C++ sources differ from those that ran it,
-must be refused.
+measured when it was parked), byte for byte, and the same diagnostics (all but the timing
+columns) as the same interrupted case resumed from plunge's own checkpoint: parking changes
+nothing. Against the case run without a break the body's histories may differ only as a restart
+between two preconditioner set-ups makes them (README, "Preconditioner Reuse"): by the solver's
+tolerance per step after the restart, relative to each quantity's largest value (positions,
+velocities and forces as vectors), also when it is put back once more and resumed on 2 MPI ranks.
+The parked checkpoint must be smaller than plunge's; putting a case back over a checkpoint at the
+same step, or into a checkout whose C++ sources differ from those that ran it, must be refused.
 Usage: park_cases_check.py PLUNGE. Exits non-zero on a miss."""
 import csv
 import json
