@@ -348,9 +348,9 @@ add_test(NAME unit:entry-compare-rows
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/entry_compare_check.py ${PLUNGE_ENTRY_STUDY}.kept ${CMAKE_CURRENT_BINARY_DIR}/entry-compare-rows)
 set_tests_properties(unit:entry-compare-rows PROPERTIES LABELS unit FIXTURES_REQUIRED entry_study)
 # The same with each case on 2 MPI ranks (study.py --ranks 2): the body, its cavity log and the
-# failure message of the too-thin case come through mpirun.
+# failure message of the too-thin case come through mpirun, and --keep archives what they wrote.
 add_test(NAME verify:cylinder_entry-study-ranks
-  COMMAND sh -c "rm -rf $0 && /usr/bin/python3 $1/scripts/study.py $1/test/data/entry.study.xml --output $0 --plunge $2 --ranks 2 > $0.first.log 2>&1; /usr/bin/python3 $1/scripts/study.py $1/test/data/entry.study.xml --output $0 --plunge $2 --ranks 2 > $0.second.log 2>&1; grep -q 'circle: running (2 ranks' $0.first.log && /usr/bin/python3 $1/test/entry_study_check.py $0 $0.second.log"
+  COMMAND sh -c "rm -rf $0 $0.kept && /usr/bin/python3 $1/scripts/study.py $1/test/data/entry.study.xml --output $0 --plunge $2 --ranks 2 --keep $0.kept > $0.first.log 2>&1; /usr/bin/python3 $1/scripts/study.py $1/test/data/entry.study.xml --output $0 --plunge $2 --ranks 2 > $0.second.log 2>&1; grep -q 'circle: running (2 ranks' $0.first.log && /usr/bin/python3 $1/test/entry_study_check.py $0 $0.second.log"
           ${PLUNGE_ENTRY_STUDY}-ranks ${PROJECT_SOURCE_DIR} $<TARGET_FILE:plunge>)
 set_tests_properties(verify:cylinder_entry-study-ranks PROPERTIES LABELS verification TIMEOUT 600 PROCESSORS 2)
 # Study files' Set Groups (scripts/study.py read_study): Uses expands them in order before a case's
