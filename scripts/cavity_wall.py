@@ -117,12 +117,10 @@ def history(case_dir):
     if s["dim"] != 2:
         return None
     rows = []
-    for name in (HISTORY, HISTORY + ".gz"):
-        if os.path.exists(os.path.join(case_dir, name)):
-            with vc.open_text(os.path.join(case_dir, name)) as f:
-                rows = [{k: (int(v) if k in ("rows", "pieces") else float(v)) for k, v in r.items()}
-                        for r in csv.DictReader(f)]
-            break
+    if any(os.path.exists(os.path.join(case_dir, HISTORY + z)) for z in ("", ".gz")):
+        with vc.open_text(os.path.join(case_dir, HISTORY)) as f:  # the plain file, or else the gzipped
+            rows = [{k: (int(v) if k in ("rows", "pieces") else float(v)) for k, v in r.items()}
+                    for r in csv.DictReader(f)]
     known = [r["time"] for r in rows]
     new = []
     for path in glob.glob(os.path.join(case_dir, "particles_*.h5")):

@@ -57,6 +57,12 @@ def write_summary(archive, columns, rows):
     os.replace(tmp, os.path.join(archive, "summary.csv"))
 
 
+def gzip_copy(src, dst):
+    """SRC copied into DST, gzipped."""
+    with open(src, "rb") as f, gzip.open(dst, "wb") as g:
+        shutil.copyfileobj(f, g)
+
+
 def keep(study_dir, cases, archive):
     columns, rows = read_summary(os.path.join(study_dir, "summary.csv"))
     if not rows:
@@ -90,8 +96,7 @@ def keep_case(case_dir, row, columns, archive, order=()):
     target = os.path.join(archive, "cases", name)
     os.makedirs(target, exist_ok=True)
     for h in HISTORIES + tuple(m for m in MEASURED if os.path.exists(os.path.join(case_dir, m))):
-        with open(os.path.join(case_dir, h), "rb") as src, gzip.open(os.path.join(target, h + ".gz"), "wb") as dst:
-            shutil.copyfileobj(src, dst)
+        gzip_copy(os.path.join(case_dir, h), os.path.join(target, h + ".gz"))
     names = [r["case"] for r in kept]
     if name in names:
         kept[names.index(name)] = row

@@ -45,6 +45,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import cavity_wall  # noqa: E402
+from keep_histories import gzip_copy  # noqa: E402
 
 GZIPPED = ("diagnostics.csv", "bodies.csv", "cavity.csv", "scene.resolved.xml", "particles.xmf", cavity_wall.HISTORY)
 CHECKPOINT, COMMAND, MANIFEST = "checkpoint.h5", "study_command.json", "parked.json"
@@ -117,11 +118,6 @@ def compress_checkpoint(src, dst):
     os.replace(tmp, dst)
 
 
-def _gzip(src, dst):
-    with open(src, "rb") as f, gzip.open(dst, "wb") as g:
-        shutil.copyfileobj(f, g)
-
-
 def _gunzip(src, dst):
     with gzip.open(src, "rb") as f, open(dst, "wb") as g:
         shutil.copyfileobj(f, g)
@@ -144,9 +140,9 @@ def park(study_dir, name, park_dir):
     shutil.copy2(os.path.join(case, COMMAND), tmp)
     for f in GZIPPED:
         if os.path.isfile(os.path.join(case, f)):
-            _gzip(os.path.join(case, f), os.path.join(tmp, f + ".gz"))
+            gzip_copy(os.path.join(case, f), os.path.join(tmp, f + ".gz"))
     if os.path.isfile(case + ".log"):
-        _gzip(case + ".log", os.path.join(tmp, name + ".log.gz"))
+        gzip_copy(case + ".log", os.path.join(tmp, name + ".log.gz"))
     info = checkpoint_info(os.path.join(tmp, CHECKPOINT))
     info["parked"] = datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")
     info["commit"] = git("rev-parse", "HEAD")
