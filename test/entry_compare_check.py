@@ -31,7 +31,7 @@ and 0.1 against the circle's 0.3) and DISAGREEs where they dip less; after it th
 approaches the circle's AGREEs where their peaks are lower and their rises the circle's, and
 DISAGREEs where their peaks are the circle's too. Last, the shapes' rotations made up: the prolate
 cylinder's small rotations AGREE with ar0.5 turned 0.06 rad and the others 0.005, DISAGREE with
-ar0.5 at 0.005 too, and are UNRESOLVED with ar0.8 turned more (0.08).
+ar0.5 at 0.005 too, and are UNRESOLVED with ar0.8 turned more (0.08). Last, --figures writes the comparison plots, per family, and the energies.
 Usage: entry_compare_check.py KEPT_ARCHIVE WORK_DIR. Exit status 0 when all hold.
 """
 import csv
@@ -225,6 +225,16 @@ def main():
         got = verdicts(work)[1].get(PROLATE)
         print(f"{'ok  ' if got == expected else 'FAIL'}  rotation, {step}: {got} (expected {expected})")
         ok = ok and got == expected
+    # --figures: the comparison plots from the kept histories, per family, and each case's energies.
+    figures = os.path.join(work, "figures")
+    out = subprocess.run([sys.executable, COMPARE, work, "--figures", figures], capture_output=True, text=True)
+    wanted = ["penetration.png", "spin_penetration.png", "density_probe_pressure_early.png", "shapes_drag.png",
+              "energy_spin200.png"]
+    bad = [f for f in wanted if not os.path.isfile(os.path.join(figures, f))
+           or open(os.path.join(figures, f), "rb").read(8) != b"\x89PNG\r\n\x1a\n"]
+    print(f"{'ok  ' if out.returncode == 0 and not bad else 'FAIL'}  --figures: "
+          + (f"missing or not PNG: {', '.join(bad)}" if bad else f"{len(os.listdir(figures))} written") + out.stderr)
+    ok = ok and out.returncode == 0 and not bad
     print("entry compare check: " + ("PASS" if ok else "FAIL"))
     return 0 if ok else 1
 

@@ -2,7 +2,7 @@
 """The paper's statements (Nair & Tomar 2016, section 4) against a finished study of
 paper.study.xml (scripts/study.py), each AGREE or DISAGREE with the numbers behind it, and the
 summary as a Markdown table:
-    compare.py STUDY_DIR [--table results.md]
+    compare.py STUDY_DIR [--table results.md] [--figures DIR]
 A statement whose cases are missing or failed is SKIPPED; so is one that reads the histories
 (bodies.csv, diagnostics.csv, cavity.csv) when a case has only its summary row (kept by
 scripts/keep_histories.py without the case's files). The others read only the summary rows. A
@@ -10,6 +10,9 @@ statement the measurement cannot decide is UNRESOLVED: cases are ordered by a nu
 differ by more than the resolution's spread in it (RELATIVE_SPREAD), and the time of the widest cavity is
 known only to the band where the open cavity is within 1 % of its largest (WIDEST_BAND). The exit status is 0
 (disagreeing with the paper is a finding, not an error) unless no statement could be checked.
+--figures draws the study's comparison plots (scripts/study.py) from the cases' histories, per family
+(shapes_, spin_, density_) and each case's energies: from a kept folder too, whose cases ran on
+different machines.
 """
 import argparse
 import csv
@@ -22,6 +25,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
 import keep_histories  # noqa: E402
+import study  # noqa: E402
 import water_entry  # noqa: E402
 
 SHAPES = ["ar0.5", "ar0.8", "circle", "ar1.2", "ar1.5"]
@@ -73,6 +77,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("study_dir")
     ap.add_argument("--table", help="write the summary and the statements as Markdown")
+    ap.add_argument("--figures", help="folder for the comparison plots of the cases with histories")
     a = ap.parse_args()
     rows = {r["case"]: r for r in csv.DictReader(open(os.path.join(a.study_dir, "summary.csv")))}
     runs = {}
@@ -299,6 +304,9 @@ def main():
 
     for verdict, text, numbers in lines:
         print(f"{verdict:10s} {text}: {numbers}")
+    if a.figures:
+        families = {"shapes": SHAPES, "spin": spin_order, "density": densities}
+        print(f"figures: {len(study.comparison_plots(runs, a.figures, families))} in {a.figures}")
     if a.table:
         # (summary column, heading, scale: a factor, "D" or "KE0" for the row's own scales, "" for text; format)
         cols = [("case", "case", "", ""), ("peak_pressure", "peak p [kPa]", 1e-3, ".1f"), ("t_peak", "at [ms]", 1e3, ".2f"),
