@@ -31,7 +31,12 @@ and 0.1 against the circle's 0.3) and DISAGREEs where they dip less; after it th
 approaches the circle's AGREEs where their peaks are lower and their rises the circle's, and
 DISAGREEs where their peaks are the circle's too. Last, the shapes' rotations made up: the prolate
 cylinder's small rotations AGREE with ar0.5 turned 0.06 rad and the others 0.005, DISAGREE with
-ar0.5 at 0.005 too, and are UNRESOLVED with ar0.8 turned more (0.08). Last, --figures writes the comparison plots, per family, and the energies.
+ar0.5 at 0.005 too, and are UNRESOLVED with ar0.8 turned more (0.08). And the cavity wall against the
+density: SKIPPED, naming them, where the density cases have no cavity_wall.csv; with one made up
+for each, AGREE where the undulation (0.05, 0.07, 0.09, 0.11 D) and the pieces shed (5, 10, 40,
+90) rise with the density, DISAGREE where rho4000's wall is as smooth as rho500's, UNRESOLVED
+where all are equal; AGREE where rho500's wall is never D high (no undulation) and the other
+three rise. Last, --figures writes the comparison plots, per family, and the energies.
 Usage: entry_compare_check.py KEPT_ARCHIVE WORK_DIR. Exit status 0 when all hold.
 """
 import csv
@@ -53,6 +58,7 @@ DEEPER_DIP = "With spin the fluid's kinetic-energy minimum is more pronounced (f
 CATCHES_UP = "After that minimum the fluid's kinetic energy with spin approaches the circle's (figure 12b)"
 PROLATE = "The prolate cylinder (AR 0.5) shows small rotations (figure 6)"
 KNEE = "The inflection after the impact is more remarkable for low aspect ratios (figure 4)"
+WALL = "Denser cylinders' cavity walls undulate more and break up into filaments (figures 13-15)"
 DENSITY = "Denser cylinders pinch off later and farther from the body (figure 15)"
 
 
@@ -224,6 +230,33 @@ def main():
                     lambda t, _: turns.get(name, 0.005) * math.sin(t / 0.01))
         got = verdicts(work)[1].get(PROLATE)
         print(f"{'ok  ' if got == expected else 'FAIL'}  rotation, {step}: {got} (expected {expected})")
+        ok = ok and got == expected
+    # The cavity wall against the density: cavity_wall.csv made up, a row every 5 ms over 5-110 ms,
+    # (undulation [D], pieces) for each density case (the rows' means over 40-90 ms are these).
+    later = {"rho500": (0.100, 0.0), "circle": (0.104, 0.3), "rho2000": (0.109, 1.3), "rho4000": (0.113, 3.2)}
+    write_summary(seals=later)
+    got = verdicts(work)
+    text = next((s for s in got[0].stdout.splitlines() if WALL in s), "")
+    missing = got[1].get(WALL) == "SKIPPED" and "cavity_wall.csv missing: rho500, rho2000, rho4000" in text
+    print(f"{'ok  ' if missing else 'FAIL'}  cavity wall, the density cases' files missing: {text}")
+    ok = ok and missing
+    for step, walls, expected in (
+            ("rising", {"rho500": (0.05, 5), "circle": (0.07, 10), "rho2000": (0.09, 40), "rho4000": (0.11, 90)},
+             "AGREE"),
+            ("rho4000 smoother", {"rho500": (0.05, 5), "circle": (0.07, 10), "rho2000": (0.09, 40),
+                                  "rho4000": (0.05, 90)}, "DISAGREE"),
+            ("all equal", {c: (0.08, 20) for c in later}, "UNRESOLVED"),
+            ("rho500's wall never D high", {"rho500": (math.nan, 5), "circle": (0.07, 10), "rho2000": (0.09, 40),
+                                            "rho4000": (0.11, 90)}, "AGREE")):
+        for name, (undulation, pieces) in walls.items():
+            if name != "circle":
+                shutil.rmtree(os.path.join(work, "cases", name), ignore_errors=True)
+                shutil.copytree(os.path.join(kept, "cases", "circle"), os.path.join(work, "cases", name))
+            with gzip.open(os.path.join(work, "cases", name, "cavity_wall.csv.gz"), "wt", newline="") as f:
+                f.write("time,rows,undulation_D,undulation_dx,pieces,pieces_area_D2\n")
+                f.writelines(f"{t * 1e-3!r},50,{undulation!r},{undulation * 40!r},{pieces},0.1\n" for t in range(5, 115, 5))
+        got = verdicts(work)[1].get(WALL)
+        print(f"{'ok  ' if got == expected else 'FAIL'}  cavity wall, {step}: {got} (expected {expected})")
         ok = ok and got == expected
     # --figures: the comparison plots from the kept histories, per family, and each case's energies.
     figures = os.path.join(work, "figures")

@@ -24,6 +24,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+import cavity_wall  # noqa: E402
 import keep_histories  # noqa: E402
 import study  # noqa: E402
 import water_entry  # noqa: E402
@@ -58,6 +59,13 @@ KE_DIP_SPREAD = 0.053
 # circle's largest |angle| was 0.17-0.52 degrees (D/20, 28, 40; both tanks). A body turns when it
 # turns by more than 3 x this.
 ROTATION_FLOOR_DEG = 0.52
+# The cavity wall (scripts/cavity_wall.py, from the snapshots): its undulation [D] and the pieces of
+# water it has shed, each a mean over WALL_WINDOW: after the wall has grown (D high by 40-55 ms at D/40),
+# before any case seals. Known to the circle's spread (max - min) / mean over D/20, 28 and 40 in the
+# 12 D x 10 D tank (cavity_wall.study.xml, results/cavity_wall): undulation 0.080, 0.093, 0.081 D;
+# pieces 1.2, 6.5, 12.5, rising with the resolution (a piece is at least 3 particles).
+WALL_WINDOW = (0.040, 0.090)
+WALL_SPREAD = {"undulation_D": 0.151, "pieces": 1.68}
 
 
 def rising(values, relative=0.0, absolute=0.0):
@@ -71,6 +79,16 @@ def rising(values, relative=0.0, absolute=0.0):
     if any(b < a - apart(a, b) for a, b in zip(v[:-1], v[1:])):
         return False
     return True if v[-1] > v[0] + apart(v[0], v[-1]) else None
+
+
+def wall_means(case_dir):
+    """The cavity wall's undulation [D] and the pieces it shed (scripts/cavity_wall.py), their means over
+    the snapshots of WALL_WINDOW (every 5 ms, each written at the first step past its time); the
+    undulation over those where the wall was D high (NaN where it never was), and how many."""
+    inside = [r for r in cavity_wall.history(case_dir) if WALL_WINDOW[0] - 1e-3 <= r["time"] <= WALL_WINDOW[1] + 1e-3]
+    waves = [r["undulation_D"] for r in inside if np.isfinite(r["undulation_D"])]
+    return (np.mean(waves) if waves else math.nan, np.mean([r["pieces"] for r in inside]) if inside else math.nan,
+            len(waves))
 
 
 def main():
@@ -89,13 +107,17 @@ def main():
             runs[name] = water_entry.analyse(case)
     lines = []
 
-    def statement(text, cases, test, histories=False):
+    def statement(text, cases, test, histories=False, measured=None):
+        """measured: a file each case's folder must hold (plain or gzipped), besides its histories."""
         ok = {c for c, r in rows.items() if r["status"] == "ok"}
         missing = [c for c in cases if c not in ok]
         unkept = [c for c in cases if c in ok and c not in runs] if histories else []
-        if missing or unkept:
+        unmeasured = [c for c in cases if c in ok and measured and not any(
+            os.path.exists(os.path.join(a.study_dir, "cases", c, measured + z)) for z in ("", ".gz"))]
+        if missing or unkept or unmeasured:
             why = ([f"cases missing: {', '.join(missing)}"] if missing else []) + (
-                [f"histories missing (summary row only): {', '.join(unkept)}"] if unkept else [])
+                [f"histories missing (summary row only): {', '.join(unkept)}"] if unkept else []) + (
+                [f"{measured} missing: {', '.join(unmeasured)}"] if unmeasured else [])
             lines.append(("SKIPPED", text, "; ".join(why)))
             return
         agree, numbers = test()  # agree: True, False, or None (the measurement cannot tell)
@@ -301,6 +323,26 @@ def main():
             return False, numbers
         return (True if later and farther else None), numbers
     statement("Denser cylinders pinch off later and farther from the body (figure 15)", densities, density_later)
+
+    def density_wall():
+        # Both the undulation and the pieces must rise with the density (rising()), as for the seal; the
+        # undulation over the cases whose wall was D high in the window (at least three).
+        means = {c: wall_means(os.path.join(a.study_dir, "cases", c)) for c in densities}
+        numbers = (f"means over {WALL_WINDOW[0] * 1e3:.0f}-{WALL_WINDOW[1] * 1e3:.0f} ms of the wall's undulation / D "
+                   "(over the snapshots where it was D high) and of the pieces it shed: " + ", ".join(
+                       (f"{c} {u:.3f} ({k} snapshots)" if k else f"{c} no wall D high") + f" and {n:.1f}"
+                       for c, (u, n, k) in means.items())
+                   + f" (spreads {WALL_SPREAD['undulation_D']:.0%} and {WALL_SPREAD['pieces']:.0%})")
+        u = [means[c][0] for c in densities if np.isfinite(means[c][0])]
+        n = [means[c][1] for c in densities]
+        if len(u) < 3 or not np.all(np.isfinite(n)):
+            return None, numbers
+        more, shed = rising(u, WALL_SPREAD["undulation_D"]), rising(n, WALL_SPREAD["pieces"])
+        if more is False or shed is False:
+            return False, numbers
+        return (True if more and shed else None), numbers
+    statement("Denser cylinders' cavity walls undulate more and break up into filaments (figures 13-15)", densities,
+              density_wall, measured=cavity_wall.HISTORY)
 
     for verdict, text, numbers in lines:
         print(f"{verdict:10s} {text}: {numbers}")
