@@ -5,7 +5,8 @@ summary as a Markdown table:
     compare.py STUDY_DIR [--table results.md] [--figures DIR]
 A statement whose cases are missing or failed is SKIPPED; so is one that reads the histories
 (bodies.csv, diagnostics.csv, cavity.csv) when a case has only its summary row (kept by
-scripts/keep_histories.py without the case's files). The others read only the summary rows. A
+scripts/keep_histories.py without the case's files), and the cavity wall's when a case has no
+cavity_wall.csv (scripts/cavity_wall.py). The others read only the summary rows. A
 statement the measurement cannot decide is UNRESOLVED: cases are ordered by a number only where they
 differ by more than the resolution's spread in it (RELATIVE_SPREAD), and the time of the widest cavity is
 known only to the band where the open cavity is within 1 % of its largest (WIDEST_BAND). The exit status is 0
